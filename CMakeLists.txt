@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.10)
+project(omni_gait)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(catkin REQUIRED COMPONENTS
+  roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs rosgraph_msgs tf2_ros tf2_msgs
+  message_generation)
+find_package(Eigen3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED ode)
+pkg_check_modules(URDFDOM REQUIRED urdfdom)
+
+add_message_files(FILES GaitState.msg)
+add_service_files(FILES Push.srv)
+generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+
+catkin_package(
+  INCLUDE_DIRS include
+  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
+  DEPENDS EIGEN3)
+
+# The gait engine: header-only, standard library and Eigen only (no ROS).
+add_library(omni_gait_engine INTERFACE)
+target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_DIR})
+
+# One file per part of the project, each owned by its issue.
+include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
+include(cmake/sim.cmake OPTIONAL)     # URDF + ODE simulator node
+include(cmake/node.cmake OPTIONAL)    # gait_node
+
+install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

@@ -1,0 +1,86 @@
+// Google Benchmark of the gait engine: ns per full tick (both legs and arms) and per Leg
+// Interface call. Run: bench_engine [--benchmark_repetitions=5 --benchmark_report_aggregates_only]
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "omni_gait/engine.h"
+
+namespace {
+
+using omni_gait::GaitEngine;
+using omni_gait::GaitInput;
+
+// Full tick, walking at a fixed command (forward + sideways + turning, so every branch with a
+// yaw rotation is taken: the worst case of the Leg Interface).
+void BM_EngineTickOmni(benchmark::State& state) {
+  omni_gait::EngineOptions opt;
+  opt.arms.swing = 0.2;
+  GaitEngine engine(omni_gait::GaitConfig{}, opt);
+  GaitInput in;
+  in.walk = true;
+  in.velocity = Eigen::Vector3d(0.6, 0.3, -0.4);
+  for (int i = 0; i < 1000; ++i) engine.step(0.01, in);
+  for (auto _ : state) {
+    omni_gait::GaitOutput out = engine.step(0.01, in);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_EngineTickOmni);
+
+// Full tick with a new random command every tick (varying branches).
+void BM_EngineTickRandomCommands(benchmark::State& state) {
+  GaitEngine engine;
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::vector<GaitInput> inputs(4096);
+  for (auto& in : inputs) {
+    in.walk = true;
+    in.velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    omni_gait::GaitOutput out = engine.step(0.01, inputs[k++ & 4095]);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_EngineTickRandomCommands);
+
+// Full tick in pure mode (the paper's equations only, as gait_pattern --pure).
+void BM_EngineTickPure(benchmark::State& state) {
+  omni_gait::EngineOptions opt;
+  opt.pure = true;
+  GaitEngine engine(omni_gait::GaitConfig{}, opt);
+  GaitInput in;
+  in.velocity = Eigen::Vector3d(1.0, 0.0, 0.5);
+  for (auto _ : state) {
+    omni_gait::GaitOutput out = engine.step(0.01, in);
+    benchmark::DoNotOptimize(out);
+  }
+}
+BENCHMARK(BM_EngineTickPure);
+
+// Leg Interface alone, with a yaw (worst case).
+void BM_LegInterface(benchmark::State& state) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  std::vector<omni_gait::LegParams> ps(1024);
+  for (auto& p : ps) {
+    p.eta = 0.2 + 0.5 * u(rng);
+    p.leg_roll = u(rng);
+    p.leg_pitch = u(rng);
+    p.leg_yaw = u(rng);
+    p.foot_roll = u(rng);
+    p.foot_pitch = u(rng);
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    omni_gait::LegJoints j = omni_gait::legInterface(ps[k++ & 1023]);
+    benchmark::DoNotOptimize(j);
+  }
+}
+BENCHMARK(BM_LegInterface);
+
+}  // namespace
+
+BENCHMARK_MAIN();

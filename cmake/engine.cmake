@@ -1,0 +1,33 @@
+# The gait engine issue: YAML loader, gait_pattern CLI, engine unit tests, engine benchmark.
+add_library(omni_gait_yaml src/yaml_config.cpp)
+target_include_directories(omni_gait_yaml PUBLIC include src ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(omni_gait_yaml PUBLIC omni_gait_engine yaml-cpp)
+
+add_executable(gait_pattern src/gait_pattern_main.cpp)
+target_link_libraries(gait_pattern omni_gait_yaml)
+set_target_properties(gait_pattern PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS gait_pattern RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_executable(bench_engine benchmark/bench_engine.cpp)
+  target_link_libraries(bench_engine omni_gait_engine benchmark::benchmark)
+endif()
+
+if(CATKIN_ENABLE_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/test/engine/test_engine.cpp)
+  catkin_add_gtest(test_engine
+    test/engine/test_leg_interface.cpp
+    test/engine/test_motion_pattern.cpp
+    test/engine/test_control_interface.cpp
+    test/engine/test_config.cpp
+    test/engine/test_engine.cpp
+    test/engine/test_properties.cpp
+    test/engine/alloc_counter.cpp)
+  target_link_libraries(test_engine omni_gait_yaml)
+  target_compile_definitions(test_engine PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catkin_add_gtest(test_gait_pattern_cli test/engine/test_gait_pattern_cli.cpp)
+  target_compile_definitions(test_gait_pattern_cli PRIVATE
+    OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    GAIT_PATTERN_BIN="$<TARGET_FILE:gait_pattern>")
+  add_dependencies(test_gait_pattern_cli gait_pattern)
+endif()

@@ -1,0 +1,324 @@
+// The gait engine: Control Interface -> Motion Pattern -> Leg / Arm Interface -> joint limits,
+// in one real-time safe step(dt, input). Adds what the paper leaves open (gait-equations.md,
+// "Beyond the paper"): a smooth start from and stop into the halt pose, slewed live parameter
+// changes, an arm interface, per-joint limits, and rejection of non-finite input.
+#pragma once
+
+#include <Eigen/Core>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <stdexcept>
+#include <string>
+
+#include "omni_gait/arm_interface.h"
+#include "omni_gait/config.h"
+#include "omni_gait/config_validation.h"
+#include "omni_gait/control_interface.h"
+#include "omni_gait/joint_limits.h"
+#include "omni_gait/leg_interface.h"
+#include "omni_gait/motion_pattern.h"
+#include "omni_gait/phase.h"
+
+namespace omni_gait {
+
+/// What the engine is doing.
+enum class MotionState : std::uint8_t {
+  kHalted = 0,    ///< standing in the halt pose, phase frozen
+  kStarting = 1,  ///< first step: the pattern is blended in over pi of motion phase
+  kWalking = 2,   ///< the full pattern
+  kStopping = 3,  ///< last step: the pattern is blended out over pi of motion phase
+};
+
+/// Which leg carries the robot (support exchange at tau = 0 and tau = +-pi, Sec. III-B2).
+enum class Support : std::uint8_t { kDouble = 0, kRight = 1, kLeft = 2 };
+
+/// Input of one tick.
+struct GaitInput {
+  /// Normalized gait velocity target V~ (forward, left, counter-clockwise), before the p-norm
+  /// bound of eq. (20) [1]. Non-finite components make the whole command rejected.
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  /// true: walk (at zero velocity: step in place); false: slow to zero, stop at the next support
+  /// exchange and blend into the halt pose.
+  bool walk = false;
+};
+
+/// Output of one tick. Arrays are indexed by Side (0 = right, 1 = left).
+struct GaitOutput {
+  std::array<LegJoints, 2> legs{};        ///< leg joint targets after the limits [rad]
+  std::array<ArmJoints, 2> arms{};        ///< arm joint targets after the limits [rad]
+  std::array<LegParams, 2> leg_params{};  ///< Leg Interface inputs (after start/stop blending)
+  std::array<ArmParams, 2> arm_params{};  ///< Arm Interface inputs
+  double tau = 0.0;                       ///< motion phase [rad], in [-pi, pi)
+  Eigen::Vector3d V = Eigen::Vector3d::Zero();  ///< smoothed gait velocity, eqs. (21)-(23) [1]
+  double blend = 0.0;                     ///< 0 = halt pose, 1 = full pattern [1]
+  MotionState state = MotionState::kHalted;
+  Support support = Support::kDouble;
+  std::uint64_t rejected_inputs = 0;      ///< commands refused so far (non-finite components)
+  std::uint64_t rejected_dt = 0;          ///< ticks with a non-finite, negative or too long dt
+};
+
+/// Options of the engine that are not gait parameters.
+struct EngineOptions {
+  /// The paper only (gait_pattern --pure): walking from the first tick with V = 0 and tau = 0,
+  /// no start/stop blending, no joint limits, arms held in their halt pose, `walk` ignored.
+  bool pure = false;
+  double max_dt = 0.05;           ///< longer ticks are shortened to this [s]
+  double min_transition = 0.5;    ///< shortest time over which a new configuration slews in [s]
+  LegGeometry geometry{};         ///< thigh and shank lengths [m]
+  JointLimits limits{};           ///< per-joint limits
+  ArmConfig arms{};               ///< Arm Interface parameters
+};
+
+/// A GaitConfig that passed validate(); the only kind the engine accepts in the control loop.
+class ValidConfig {
+ public:
+  /// Validates `c` (not real-time safe); on failure `*error` names the parameter and range.
+  static bool make(const GaitConfig& c, ValidConfig* out, ConfigError* error) {
+    ConfigError e = validate(c);
+    if (error) *error = e;
+    if (!e.ok()) return false;
+    out->c_ = c;
+    return true;
+  }
+  const GaitConfig& get() const { return c_; }
+
+ private:
+  GaitConfig c_{};
+};
+
+/// Largest rate at which each parameter slews during a live change [unit/s], in the order of
+/// gaitParams(): angles 0.2 rad/s, extensions 0.2 /s, timings 1 rad/s, the norm 5 /s,
+/// accelerations 0.02 /s, step frequencies 0.1 rad/T0 per s, T0 0.01 s/s.
+inline double paramSlewRate(const char* name) {
+  const std::string n(name);
+  if (n == "C1" || n == "C6" || n == "C7" || n == "C8" || n == "C9") return 0.2;
+  if (n == "Ct0" || n == "Ct1") return 1.0;
+  if (n == "C21") return 5.0;
+  if (n == "C22" || n == "C23" || n == "C24") return 0.02;
+  if (n == "C25" || n == "C26" || n == "C27") return 0.1;
+  if (n == "nominal_period") return 0.01;
+  return 0.2;  // C2-C5, C10-C20 [rad]
+}
+
+/// The gait engine. Not thread-safe: call everything from the control thread. step() and
+/// setConfig(const ValidConfig&) are real-time safe (no allocation, no lock, fixed cost).
+class GaitEngine {
+ public:
+  /// Throws std::invalid_argument naming the parameter when `config` or the options are invalid.
+  explicit GaitEngine(const GaitConfig& config = GaitConfig{},
+                      const EngineOptions& options = EngineOptions{})
+      : options_(options) {
+    ConfigError e = validate(config);
+    if (!e.ok()) throw std::invalid_argument(e.message);
+    e = validate(options.arms);
+    if (!e.ok()) throw std::invalid_argument(e.message);
+    if (!(options.max_dt > 0.0) || !std::isfinite(options.max_dt)) {
+      throw std::invalid_argument("invalid engine option max_dt: must be finite and above 0 s");
+    }
+    if (!(options.min_transition >= 0.0) || !std::isfinite(options.min_transition)) {
+      throw std::invalid_argument("invalid engine option min_transition: must be finite and >= 0 s");
+    }
+    if (!(options.geometry.thigh > 0.0) || !(options.geometry.shank > 0.0) ||
+        !std::isfinite(options.geometry.thigh) || !std::isfinite(options.geometry.shank)) {
+      throw std::invalid_argument("invalid leg geometry: thigh and shank must be finite and above 0 m");
+    }
+    for (const auto& side : options.limits.legs)
+      for (const JointLimit& l : side)
+        if (!isValid(l)) throw std::invalid_argument("invalid joint limit: lower > upper or speed <= 0");
+    for (const auto& side : options.limits.arms)
+      for (const JointLimit& l : side)
+        if (!isValid(l)) throw std::invalid_argument("invalid joint limit: lower > upper or speed <= 0");
+    for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = paramSlewRate(gaitParams()[i].name);
+    active_ = from_ = target_ = config;
+    reset();
+  }
+
+  /// Back to the initial state: halted (pure: walking at tau = 0, V = 0), configuration slews
+  /// finished, counters kept.
+  void reset() {
+    active_ = from_ = target_;
+    transition_time_ = transition_elapsed_ = 0.0;
+    control_ = ControlState{};
+    last_target_.setZero();
+    if (options_.pure) {
+      state_ = MotionState::kWalking;
+      blend_ = 1.0;
+    } else {
+      state_ = MotionState::kHalted;
+      blend_ = 0.0;
+    }
+    have_previous_ = false;
+  }
+
+  /// Validates and slews to `config` (not real-time safe). An invalid set is refused as a whole;
+  /// the last valid one stays in force. Returns the error (ok() when accepted).
+  ConfigError setConfig(const GaitConfig& config) {
+    ValidConfig v;
+    ConfigError e;
+    if (ValidConfig::make(config, &v, &e)) setConfig(v);
+    return e;
+  }
+
+  /// Starts slewing from the configuration in force to `config` (real-time safe). All
+  /// parameters move together and arrive together, within max(min_transition, |change| / rate).
+  void setConfig(const ValidConfig& config) {
+    from_ = active_;
+    target_ = config.get();
+    double duration = options_.min_transition;
+    for (std::size_t i = 0; i < kNumGaitParams; ++i) {
+      const auto m = gaitParams()[i].member;
+      duration = std::max(duration, std::fabs(target_.*m - from_.*m) / rates_[i]);
+    }
+    transition_time_ = duration;
+    transition_elapsed_ = 0.0;
+    if (!(duration > 0.0)) active_ = target_;
+  }
+
+  /// The configuration in force now (between the old and new one while slewing).
+  const GaitConfig& config() const { return active_; }
+  /// The configuration being slewed to (the last accepted one).
+  const GaitConfig& targetConfig() const { return target_; }
+  const EngineOptions& options() const { return options_; }
+
+  /// One control tick of length `dt` [s] (real-time safe, fixed cost). A non-finite or negative
+  /// dt counts as rejected and as 0 (nothing moves); a dt above max_dt is shortened to it.
+  GaitOutput step(double dt, const GaitInput& input) {
+    if (!std::isfinite(dt) || dt < 0.0) {
+      ++rejected_dt_;
+      dt = 0.0;
+    } else if (dt > options_.max_dt) {
+      ++rejected_dt_;
+      dt = options_.max_dt;
+    }
+    if (input.velocity.allFinite()) {
+      last_target_ = input.velocity;
+    } else {
+      ++rejected_inputs_;
+    }
+    advanceConfig(dt);
+    const GaitConfig& c = active_;
+    const double scale = dt / c.T0;
+    const bool walk = options_.pure || input.walk;
+
+    // Control Interface, eqs. (20)-(25), and the start/stop state machine.
+    if (state_ == MotionState::kHalted) {
+      if (walk && dt > 0.0) {
+        state_ = MotionState::kStarting;
+        control_ = ControlState{};
+        blend_ = 0.0;
+      }
+    } else if (walk && state_ == MotionState::kStopping) {
+      state_ = MotionState::kStarting;  // resume from the current blend
+    }
+    if (state_ != MotionState::kHalted) {
+      const bool slowing = !walk || state_ == MotionState::kStopping;
+      const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : last_target_;
+      const double tau_before = control_.tau;
+      control_ = controlStep(control_, target, c, scale);
+      const double advance = phaseStep(c, control_.V, scale);
+      // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
+      double past_exchange = -1.0;
+      if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
+      if (control_.tau < tau_before) past_exchange = control_.tau + kPi;
+      if (state_ == MotionState::kStarting) {
+        blend_ = std::min(1.0, blend_ + advance / kPi);
+        if (blend_ >= 1.0) state_ = MotionState::kWalking;
+      }
+      if (!walk && state_ == MotionState::kWalking && past_exchange >= 0.0 &&
+          control_.V.isZero(0.0)) {
+        state_ = MotionState::kStopping;
+        blend_ = 1.0 + advance / kPi - past_exchange / kPi;  // decremented below by `advance`
+      }
+      if (state_ == MotionState::kStopping) {
+        blend_ = std::max(0.0, blend_ - advance / kPi);
+        if (blend_ <= 0.0) {
+          state_ = MotionState::kHalted;
+          blend_ = 0.0;
+        }
+      }
+    }
+    return evaluate(dt);
+  }
+
+ private:
+  void advanceConfig(double dt) {
+    if (transition_elapsed_ >= transition_time_) return;
+    transition_elapsed_ = std::min(transition_time_, transition_elapsed_ + dt);
+    const double s = transition_elapsed_ / transition_time_;
+    for (const ParamInfo& p : gaitParams()) {
+      active_.*(p.member) = s >= 1.0 ? target_.*(p.member)
+                                     : from_.*(p.member) + s * (target_.*(p.member) - from_.*(p.member));
+    }
+  }
+
+  /// Motion Pattern (10)-(19), blended with the halt pose, then Leg / Arm Interface and limits.
+  GaitOutput evaluate(double dt) {
+    const GaitConfig& c = active_;
+    const Eigen::Vector3d& V = control_.V;
+    const double tau = control_.tau;
+    GaitOutput out;
+    for (int s = 0; s < 2; ++s) {
+      const Side side = static_cast<Side>(s);
+      const double sigma = legSign(side);
+      const LegParams halt = haltPosition(c, sigma);
+      LegParams p = halt;
+      if (blend_ > 0.0) {
+        const LegParams full = motionPattern(c, tau, V, side);
+        p.eta = halt.eta + blend_ * (full.eta - halt.eta);
+        p.leg_roll = halt.leg_roll + blend_ * (full.leg_roll - halt.leg_roll);
+        p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
+        p.leg_yaw = halt.leg_yaw + blend_ * (full.leg_yaw - halt.leg_yaw);
+        if (blend_ >= 1.0) p = full;
+      }
+      out.leg_params[s] = p;
+      out.legs[s] = legInterface(p, options_.geometry);
+
+      const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
+      ArmParams a = arm_halt;
+      if (!options_.pure && blend_ > 0.0) {
+        const ArmParams full = armPattern(options_.arms, c, tau, V, side);
+        a.pitch = arm_halt.pitch + blend_ * (full.pitch - arm_halt.pitch);
+      }
+      out.arm_params[s] = a;
+      out.arms[s] = armInterface(a);
+
+      if (!options_.pure) {
+        for (int j = 0; j < LegJoints::kSize; ++j) {
+          const double prev = have_previous_ ? previous_.legs[s][j] : out.legs[s][j];
+          out.legs[s][j] = applyLimit(options_.limits.legs[s][j], out.legs[s][j], prev, dt);
+        }
+        for (int j = 0; j < ArmJoints::kSize; ++j) {
+          const double prev = have_previous_ ? previous_.arms[s][j] : out.arms[s][j];
+          out.arms[s][j] = applyLimit(options_.limits.arms[s][j], out.arms[s][j], prev, dt);
+        }
+      }
+    }
+    out.tau = tau;
+    out.V = V;
+    out.blend = blend_;
+    out.state = state_;
+    out.support = state_ == MotionState::kHalted ? Support::kDouble
+                  : tau <= 0.0                   ? Support::kRight
+                                                 : Support::kLeft;
+    out.rejected_inputs = rejected_inputs_;
+    out.rejected_dt = rejected_dt_;
+    previous_ = out;
+    have_previous_ = true;
+    return out;
+  }
+
+  EngineOptions options_;
+  std::array<double, kNumGaitParams> rates_{};
+  GaitConfig active_{}, from_{}, target_{};
+  double transition_time_ = 0.0, transition_elapsed_ = 0.0;
+  ControlState control_{};
+  Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();
+  MotionState state_ = MotionState::kHalted;
+  double blend_ = 0.0;
+  GaitOutput previous_{};
+  bool have_previous_ = false;
+  std::uint64_t rejected_inputs_ = 0, rejected_dt_ = 0;
+};
+
+}  // namespace omni_gait

@@ -1,0 +1,99 @@
+// Leg Interface, eqs. (1)-(9): abstract leg parameters (extension, leg angle, foot angle) to the
+// six joint targets of one leg. Real-time safe: no allocation, fixed cost.
+//
+// Conventions (gait-equations.md, "Frames and signs"): trunk frame x forward, y left, z up;
+// angles right-handed; zero = straight leg parallel to the trunk, foot orthogonal to the leg.
+// Joint order from the hip: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+namespace omni_gait {
+
+/// Input of the Leg Interface, L(eta, theta_Leg, theta_Foot) of eq. (1).
+struct LegParams {
+  double eta = 0.0;         ///< leg extension: 0 = straight, 1 = fully retracted [1]
+  double leg_roll = 0.0;    ///< leg angle roll; positive puts the foot left of the hip [rad]
+  double leg_pitch = 0.0;   ///< leg angle pitch; positive puts the foot behind the hip [rad]
+  double leg_yaw = 0.0;     ///< leg angle yaw; positive turns the toes left [rad]
+  double foot_roll = 0.0;   ///< foot angle roll w.r.t. the (yawed) trunk [rad]
+  double foot_pitch = 0.0;  ///< foot angle pitch w.r.t. the (yawed) trunk [rad]
+};
+
+/// Output of the Leg Interface: the joint targets of one leg [rad].
+struct LegJoints {
+  double hip_yaw = 0.0;
+  double hip_roll = 0.0;
+  double hip_pitch = 0.0;
+  double knee = 0.0;
+  double ankle_pitch = 0.0;
+  double ankle_roll = 0.0;
+
+  static constexpr int kSize = 6;
+  double& operator[](int i) { return (&hip_yaw)[i]; }
+  double operator[](int i) const { return (&hip_yaw)[i]; }
+};
+
+/// Joint names of LegJoints in order; the URDF names are "left_" / "right_" + these.
+inline constexpr const char* kLegJointNames[LegJoints::kSize] = {
+    "hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
+
+/// Link lengths of the leg. The paper assumes thigh = shank (Sec. III-A).
+struct LegGeometry {
+  double thigh = 0.22;  ///< hip pitch axis to knee axis [m]
+  double shank = 0.22;  ///< knee axis to ankle pitch axis [m]
+};
+
+/// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
+/// in the hip frame yawed by `leg_yaw`, so that a yaw turns the foot about its own centre.
+/// Leg direction v = (-sin p, sin r cos p, -cos r cos p); v' = Rz(-yaw) v;
+/// pitch' = asin(-v'x), roll' = atan2(v'y, -v'z). Writes pitch' and roll' [rad].
+inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_out,
+                           double* pitch_out) {
+  const double vx = -std::sin(pitch);
+  const double vy = std::sin(roll) * std::cos(pitch);
+  const double vz = -std::cos(roll) * std::cos(pitch);
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double vpx = cy * vx + sy * vy;   // Rz(-yaw) v
+  const double vpy = -sy * vx + cy * vy;
+  *pitch_out = std::asin(std::clamp(-vpx, -1.0, 1.0));
+  *roll_out = std::atan2(vpy, -vz);
+}
+
+/// Leg Interface, eqs. (1)-(9) of the paper as restated by gait-equations.md.
+///
+/// Equal links (thigh == shank): lambda = acos(1 - eta) (2), with eta clamped to [0, 1];
+/// hip_yaw = yaw (3), hip_roll = roll' (4), hip_pitch = pitch' - lambda (5), knee = 2 lambda (6),
+/// ankle_pitch = foot_pitch - pitch' - lambda (7), ankle_roll = foot_roll - roll' (8), with
+/// (pitch', roll') from eq. (9) [departs], see yawedLegAngles().
+///
+/// Unequal links a = thigh, b = shank (gait-equations.md): hip-to-ankle distance
+/// d = (a + b)(1 - eta), clamped to [|a - b|, a + b]; the thigh makes the angle alpha with the
+/// hip-ankle line and the shank the angle beta (law of cosines), so that the ankle stays on the leg
+/// axis: hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
+/// For a == b this is the branch above exactly (alpha = beta = lambda).
+inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegGeometry{}) {
+  double roll_p = 0.0, pitch_p = 0.0;
+  yawedLegAngles(in.leg_roll, in.leg_pitch, in.leg_yaw, &roll_p, &pitch_p);
+  const double eta = std::clamp(in.eta, 0.0, 1.0);
+  double alpha, beta;  // thigh and shank angle from the hip-ankle line [rad]
+  if (geo.thigh == geo.shank) {
+    alpha = beta = std::acos(1.0 - eta);  // eq. (2)
+  } else {
+    const double a = geo.thigh, b = geo.shank;
+    const double d = std::clamp((a + b) * (1.0 - eta), std::fabs(a - b), a + b);
+    alpha = std::acos(std::clamp((a * a + d * d - b * b) / (2.0 * a * d), -1.0, 1.0));
+    beta = std::acos(std::clamp((b * b + d * d - a * a) / (2.0 * b * d), -1.0, 1.0));
+  }
+  LegJoints j;
+  j.hip_yaw = in.leg_yaw;                              // (3)
+  j.hip_roll = roll_p;                                 // (4)
+  j.hip_pitch = pitch_p - alpha;                       // (5)
+  j.knee = alpha + beta;                               // (6)
+  j.ankle_pitch = in.foot_pitch - pitch_p - beta;      // (7)
+  j.ankle_roll = in.foot_roll - roll_p;                // (8)
+  return j;
+}
+
+}  // namespace omni_gait

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs what omni_gait needs from Debian 12 (apt; ROS 1 from Debian's own packages) when it is
+# missing, then builds the catkin workspace. Prints the workspace path on its last line.
+#   OMNI_GAIT_WS   workspace folder (default: <repo>/.ws, ignored by git)
+set -euo pipefail
+repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+ws=${OMNI_GAIT_WS:-$repo/.ws}
+# ROS tools must run on Debian's interpreter, not on a pyenv python3 earlier on PATH.
+export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+
+pkgs=(g++ cmake make pkg-config ros-core-dev libroscpp-dev catkin python3-rostest librostest-dev
+  rosbash python3-roslaunch python3-rostopic python3-rosparam python3-rosnode python3-rosservice
+  libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libstd-srvs-dev
+  libros-rosgraph-msgs-dev libtf2-ros-dev libtf2-msgs-dev ros-message-generation ros-message-runtime
+  libode-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev libgtest-dev
+  libbenchmark-dev ros-robot-state-publisher python3-yaml python3-matplotlib python3-numpy
+  python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-std-srvs python3-rosgraph-msgs)
+missing=()
+for p in "${pkgs[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
+  sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+fi
+
+mkdir -p "$ws/src"
+ln -sfn "$repo" "$ws/src/omni_gait"
+cd "$ws"
+log="$ws/build.log"
+echo "setup: building $ws (log: $log)" >&2
+if ! catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -j2 "$@" >"$log" 2>&1; then
+  tail -n 60 "$log" >&2
+  echo "setup: build failed (see $log)" >&2
+  exit 1
+fi
+echo "$ws"

@@ -1,0 +1,171 @@
+// gait_pattern: prints the gait engine's pattern as CSV, one row per tick.
+//
+//   gait_pattern [--config FILE] [--gait-velocity vx,vy,vphi] [--ticks N] [--dt S] [--pure]
+//                [--stop-at K]
+//
+// Bad options or a bad config file: one line on stderr naming the problem, exit status 2, no CSV.
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "omni_gait/engine.h"
+#include "yaml_config.h"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: gait_pattern [--config FILE] [--gait-velocity vx,vy,vphi] [--ticks N] [--dt S] [--pure] "
+    "[--stop-at K]\n"
+    "  --config FILE        gait parameters (YAML, keys C1..C27, Ct0, Ct1, nominal_period); "
+    "default Table I\n"
+    "  --gait-velocity V    normalized gait velocity target of eq. (20), before its p-norm bound; "
+    "default 0,0,0\n"
+    "  --ticks N            number of ticks (rows); default 200\n"
+    "  --dt S               tick length [s]; default 0.01\n"
+    "  --pure               the paper's equations only: walking from tick 0 with V = 0, tau = 0,\n"
+    "                       no start/stop blending, no joint limits, no arm swing. Each tick slews V\n"
+    "                       (21)-(23), advances and wraps tau (24)-(25), then evaluates the pattern;\n"
+    "                       the row of tick k is the state after k + 1 such updates.\n"
+    "  --stop-at K          (not with --pure) from tick K on, ask the engine to stop\n"
+    "Without --pure the engine starts from the halt pose at tick 0 and walks (start blending).\n";
+
+[[noreturn]] void fail(const std::string& msg) {
+  std::fprintf(stderr, "gait_pattern: error: %s\n", msg.c_str());
+  std::exit(2);
+}
+
+bool parseDouble(const std::string& s, double* out) {
+  if (s.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end != s.c_str() + s.size() || errno == ERANGE) return false;
+  *out = v;
+  return true;
+}
+
+bool parseCount(const std::string& s, long long* out) {
+  if (s.empty() || s[0] == '-' || s[0] == '+') return false;
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (end != s.c_str() + s.size() || errno == ERANGE) return false;
+  *out = v;
+  return true;
+}
+
+Eigen::Vector3d parseVelocity(const std::string& s) {
+  std::vector<std::string> parts;
+  std::string cur;
+  for (char ch : s) {
+    if (ch == ',') {
+      parts.push_back(cur);
+      cur.clear();
+    } else {
+      cur += ch;
+    }
+  }
+  parts.push_back(cur);
+  if (parts.size() != 3) fail("--gait-velocity needs three comma-separated numbers vx,vy,vphi, got '" + s + "'");
+  Eigen::Vector3d v;
+  const char* names[3] = {"vx", "vy", "vphi"};
+  for (int i = 0; i < 3; ++i) {
+    double x = 0.0;
+    if (!parseDouble(parts[i], &x)) fail(std::string("--gait-velocity: ") + names[i] + " = '" + parts[i] + "' is not a number");
+    if (!std::isfinite(x)) fail(std::string("--gait-velocity: ") + names[i] + " is not finite");
+    v[i] = x;
+  }
+  return v;
+}
+
+void appendNumber(std::string* row, double v) {
+  char buf[40];
+  const int n = std::snprintf(buf, sizeof buf, ",%.17g", v);
+  row->append(buf, static_cast<std::size_t>(n));
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string config_path;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  long long ticks = 200, stop_at = -1;
+  double dt = 0.01;
+  bool pure = false;
+
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) fail(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    } else if (arg == "--config") {
+      config_path = value("--config");
+    } else if (arg == "--gait-velocity") {
+      velocity = parseVelocity(value("--gait-velocity"));
+    } else if (arg == "--ticks") {
+      const std::string v = value("--ticks");
+      if (!parseCount(v, &ticks) || ticks < 1 || ticks > 100000000) fail("--ticks must be a whole number in [1, 100000000], got '" + v + "'");
+    } else if (arg == "--dt") {
+      const std::string v = value("--dt");
+      if (!parseDouble(v, &dt) || !std::isfinite(dt) || !(dt > 0.0) || dt > 1.0) fail("--dt must be a number of seconds in (0, 1], got '" + v + "'");
+    } else if (arg == "--pure") {
+      pure = true;
+    } else if (arg == "--stop-at") {
+      const std::string v = value("--stop-at");
+      if (!parseCount(v, &stop_at)) fail("--stop-at must be a whole number of ticks, got '" + v + "'");
+    } else {
+      fail("unknown option '" + arg + "' (see --help)");
+    }
+  }
+  if (pure && stop_at >= 0) fail("--stop-at cannot be combined with --pure (the pure pattern never stops)");
+
+  omni_gait::GaitConfig config;
+  omni_gait::ArmConfig arms;
+  if (!config_path.empty()) {
+    std::string error;
+    if (!omni_gait::loadConfigYaml(config_path, &config, &arms, &error)) fail(error);
+  }
+  omni_gait::EngineOptions options;
+  options.pure = pure;
+  options.arms = arms;
+  options.max_dt = std::max(options.max_dt, dt);
+  omni_gait::GaitEngine engine(config, options);  // config validated above
+
+  std::string header = "tick,tau,Vx,Vy,Vphi";
+  const char* sides[2] = {"r", "l"};
+  const char* params[6] = {"eta", "leg_roll", "leg_pitch", "leg_yaw", "foot_roll", "foot_pitch"};
+  for (const char* s : sides) {
+    for (const char* p : params) header += std::string(",") + s + "_" + p;
+    for (const char* j : omni_gait::kLegJointNames) header += std::string(",") + s + "_" + j;
+  }
+  header += '\n';
+  std::fwrite(header.data(), 1, header.size(), stdout);
+
+  std::string row;
+  row.reserve(1024);
+  omni_gait::GaitInput input;
+  input.velocity = velocity;
+  for (long long k = 0; k < ticks; ++k) {
+    input.walk = stop_at < 0 || k < stop_at;
+    const omni_gait::GaitOutput out = engine.step(dt, input);
+    row = std::to_string(k);
+    appendNumber(&row, out.tau);
+    for (int i = 0; i < 3; ++i) appendNumber(&row, out.V[i]);
+    for (int s : {0, 1}) {  // right, then left
+      const omni_gait::LegParams& p = out.leg_params[s];
+      for (double v : {p.eta, p.leg_roll, p.leg_pitch, p.leg_yaw, p.foot_roll, p.foot_pitch}) appendNumber(&row, v);
+      for (int j = 0; j < omni_gait::LegJoints::kSize; ++j) appendNumber(&row, out.legs[s][j]);
+    }
+    row += '\n';
+    std::fwrite(row.data(), 1, row.size(), stdout);
+  }
+  return std::fflush(stdout) == 0 ? 0 : 1;
+}
