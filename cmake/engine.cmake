@@ -14,7 +14,7 @@ if(benchmark_FOUND)
   target_link_libraries(bench_engine omni_gait_engine benchmark::benchmark)
 endif()
 
-if(CATKIN_ENABLE_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/test/engine/test_engine.cpp)
+if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(test_engine
     test/engine/test_leg_interface.cpp
     test/engine/test_motion_pattern.cpp
@@ -23,11 +23,12 @@ if(CATKIN_ENABLE_TESTING AND EXISTS ${PROJECT_SOURCE_DIR}/test/engine/test_engin
     test/engine/test_engine.cpp
     test/engine/test_properties.cpp
     test/engine/alloc_counter.cpp)
-  target_link_libraries(test_engine omni_gait_yaml)
+  target_link_libraries(test_engine omni_gait_yaml gtest_main)
   target_compile_definitions(test_engine PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catkin_add_gtest(test_gait_pattern_cli test/engine/test_gait_pattern_cli.cpp)
   target_compile_definitions(test_gait_pattern_cli PRIVATE
     OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GAIT_PATTERN_BIN="$<TARGET_FILE:gait_pattern>")
+  target_link_libraries(test_gait_pattern_cli omni_gait_engine gtest_main)
   add_dependencies(test_gait_pattern_cli gait_pattern)
 endif()

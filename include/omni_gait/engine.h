@@ -16,6 +16,7 @@
 #include "omni_gait/config_validation.h"
 #include "omni_gait/control_interface.h"
 #include "omni_gait/joint_limits.h"
+#include "omni_gait/joint_speed_bound.h"
 #include "omni_gait/leg_interface.h"
 #include "omni_gait/motion_pattern.h"
 #include "omni_gait/phase.h"
@@ -70,22 +71,37 @@ struct EngineOptions {
   ArmConfig arms{};               ///< Arm Interface parameters
 };
 
-/// A GaitConfig that passed validate(); the only kind the engine accepts in the control loop.
+/// A GaitConfig that passed validate(), with its continuity bound: the only kind the engine
+/// accepts in the control loop. make() is not real-time safe (validation and the bound).
 class ValidConfig {
  public:
-  /// Validates `c` (not real-time safe); on failure `*error` names the parameter and range.
-  static bool make(const GaitConfig& c, ValidConfig* out, ConfigError* error) {
+  /// Validates `c` and computes its joint speed bound for the given leg geometry and arms;
+  /// on failure `*error` names the parameter and its range and `*out` is untouched.
+  static bool make(const GaitConfig& c, const LegGeometry& geometry, const ArmConfig& arms,
+                   ValidConfig* out, ConfigError* error) {
     ConfigError e = validate(c);
     if (error) *error = e;
     if (!e.ok()) return false;
     out->c_ = c;
+    out->speeds_ = steadyFullSpeedJointSpeeds(c, geometry, arms);
     return true;
   }
+  /// The same with the engine options' geometry and arms.
+  static bool make(const GaitConfig& c, const EngineOptions& options, ValidConfig* out,
+                   ConfigError* error);
   const GaitConfig& get() const { return c_; }
+  /// Fastest joint speeds of steady full-speed walking with this configuration [rad/s].
+  const JointSpeeds& speeds() const { return speeds_; }
 
  private:
   GaitConfig c_{};
+  JointSpeeds speeds_{};
 };
+
+inline bool ValidConfig::make(const GaitConfig& c, const EngineOptions& options, ValidConfig* out,
+                              ConfigError* error) {
+  return make(c, options.geometry, options.arms, out, error);
+}
 
 /// Largest rate at which each parameter slews during a live change [unit/s], in the order of
 /// gaitParams(): angles 0.2 rad/s, extensions 0.2 /s, timings 1 rad/s, the norm 5 /s,
@@ -131,6 +147,7 @@ class GaitEngine {
         if (!isValid(l)) throw std::invalid_argument("invalid joint limit: lower > upper or speed <= 0");
     for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = paramSlewRate(gaitParams()[i].name);
     active_ = from_ = target_ = config;
+    speed_limit_ = target_speeds_ = steadyFullSpeedJointSpeeds(config, options.geometry, options.arms);
     reset();
   }
 
@@ -138,6 +155,7 @@ class GaitEngine {
   /// finished, counters kept.
   void reset() {
     active_ = from_ = target_;
+    speed_limit_ = target_speeds_;
     transition_time_ = transition_elapsed_ = 0.0;
     control_ = ControlState{};
     last_target_.setZero();
@@ -156,15 +174,20 @@ class GaitEngine {
   ConfigError setConfig(const GaitConfig& config) {
     ValidConfig v;
     ConfigError e;
-    if (ValidConfig::make(config, &v, &e)) setConfig(v);
+    if (ValidConfig::make(config, options_, &v, &e)) setConfig(v);
     return e;
   }
 
   /// Starts slewing from the configuration in force to `config` (real-time safe). All
   /// parameters move together and arrive together, within max(min_transition, |change| / rate).
+  /// While slewing, joints may move as fast as the faster of the two configurations allows.
+  /// `config` must have been made with this engine's geometry and arms (ValidConfig::make with
+  /// options()).
   void setConfig(const ValidConfig& config) {
     from_ = active_;
     target_ = config.get();
+    speed_limit_ = JointSpeeds::max(speed_limit_, config.speeds());
+    target_speeds_ = config.speeds();
     double duration = options_.min_transition;
     for (std::size_t i = 0; i < kNumGaitParams; ++i) {
       const auto m = gaitParams()[i].member;
@@ -172,8 +195,14 @@ class GaitEngine {
     }
     transition_time_ = duration;
     transition_elapsed_ = 0.0;
-    if (!(duration > 0.0)) active_ = target_;
+    if (!(duration > 0.0)) {
+      active_ = target_;
+      speed_limit_ = target_speeds_;
+    }
   }
+
+  /// The per-joint speed limit of the continuity guarantee in force now [rad/s].
+  const JointSpeeds& speedLimit() const { return speed_limit_; }
 
   /// The configuration in force now (between the old and new one while slewing).
   const GaitConfig& config() const { return active_; }
@@ -215,8 +244,18 @@ class GaitEngine {
       const bool slowing = !walk || state_ == MotionState::kStopping;
       const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : last_target_;
       const double tau_before = control_.tau;
-      control_ = controlStep(control_, target, c, scale);
-      const double advance = phaseStep(c, control_.V, scale);
+      const Eigen::Vector3d V_before = control_.V;
+      double advance;
+      if (options_.pure) {
+        control_ = controlStep(control_, target, c, scale);  // (20)-(25) as printed
+        advance = phaseStep(c, control_.V, scale);
+      } else {
+        // Eq. (24) integrated over the tick with the trapezoid rule: exact for the linear slew of
+        // (21)-(23), so the phase in seconds does not depend on the control rate.
+        control_.V = slewVelocity(V_before, boundVelocity(target, c.C21), c, scale);
+        advance = 0.5 * (phaseStep(c, V_before, scale) + phaseStep(c, control_.V, scale));
+        control_.tau = wrapPhase(control_.tau + advance);
+      }
       // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
       double past_exchange = -1.0;
       if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
@@ -225,8 +264,11 @@ class GaitEngine {
         blend_ = std::min(1.0, blend_ + advance / kPi);
         if (blend_ >= 1.0) state_ = MotionState::kWalking;
       }
+      // Stop at this exchange only if V reached zero before the phase reached the exchange
+      // (V is linear within the tick; both as fractions of the tick, for rate independence).
       if (!walk && state_ == MotionState::kWalking && past_exchange >= 0.0 &&
-          control_.V.isZero(0.0)) {
+          control_.V.isZero(0.0) &&
+          zeroVelocityFraction(V_before, c, scale) <= (advance - past_exchange) / advance) {
         state_ = MotionState::kStopping;
         blend_ = 1.0 + advance / kPi - past_exchange / kPi;  // decremented below by `advance`
       }
@@ -235,6 +277,7 @@ class GaitEngine {
         if (blend_ <= 0.0) {
           state_ = MotionState::kHalted;
           blend_ = 0.0;
+          control_ = ControlState{};  // the next start begins at tau = 0
         }
       }
     }
@@ -242,6 +285,14 @@ class GaitEngine {
   }
 
  private:
+  /// Fraction of the tick after which the slew (21)-(23) brought V from `V` to zero [0..1].
+  static double zeroVelocityFraction(const Eigen::Vector3d& V, const GaitConfig& c, double scale) {
+    const double fx = std::fabs(V.x()) / (c.C22 * scale);
+    const double fy = std::fabs(V.y()) / (c.C23 * scale);
+    const double fz = std::fabs(V.z()) / (c.C24 * scale);
+    return std::min(1.0, std::max({fx, fy, fz}));
+  }
+
   void advanceConfig(double dt) {
     if (transition_elapsed_ >= transition_time_) return;
     transition_elapsed_ = std::min(transition_time_, transition_elapsed_ + dt);
@@ -250,6 +301,7 @@ class GaitEngine {
       active_.*(p.member) = s >= 1.0 ? target_.*(p.member)
                                      : from_.*(p.member) + s * (target_.*(p.member) - from_.*(p.member));
     }
+    if (s >= 1.0) speed_limit_ = target_speeds_;
   }
 
   /// Motion Pattern (10)-(19), blended with the halt pose, then Leg / Arm Interface and limits.
@@ -284,13 +336,19 @@ class GaitEngine {
       out.arms[s] = armInterface(a);
 
       if (!options_.pure) {
+        // Joint limits, then the continuity guarantee: no joint faster than in steady walking
+        // at full speed (joint_speed_bound.h).
         for (int j = 0; j < LegJoints::kSize; ++j) {
           const double prev = have_previous_ ? previous_.legs[s][j] : out.legs[s][j];
-          out.legs[s][j] = applyLimit(options_.limits.legs[s][j], out.legs[s][j], prev, dt);
+          const double q = applyLimit(options_.limits.legs[s][j], out.legs[s][j], prev, dt);
+          const double step = speed_limit_.legs[s][j] * dt;
+          out.legs[s][j] = have_previous_ ? std::clamp(q, prev - step, prev + step) : q;
         }
         for (int j = 0; j < ArmJoints::kSize; ++j) {
           const double prev = have_previous_ ? previous_.arms[s][j] : out.arms[s][j];
-          out.arms[s][j] = applyLimit(options_.limits.arms[s][j], out.arms[s][j], prev, dt);
+          const double q = applyLimit(options_.limits.arms[s][j], out.arms[s][j], prev, dt);
+          const double step = speed_limit_.arms[s][j] * dt;
+          out.arms[s][j] = have_previous_ ? std::clamp(q, prev - step, prev + step) : q;
         }
       }
     }
@@ -311,6 +369,7 @@ class GaitEngine {
   EngineOptions options_;
   std::array<double, kNumGaitParams> rates_{};
   GaitConfig active_{}, from_{}, target_{};
+  JointSpeeds speed_limit_{}, target_speeds_{};
   double transition_time_ = 0.0, transition_elapsed_ = 0.0;
   ControlState control_{};
   Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();

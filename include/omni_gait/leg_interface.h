@@ -70,8 +70,8 @@ inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_o
 ///
 /// Unequal links a = thigh, b = shank (gait-equations.md): hip-to-ankle distance
 /// d = (a + b)(1 - eta), clamped to [|a - b|, a + b]; the thigh makes the angle alpha with the
-/// hip-ankle line and the shank the angle beta (law of cosines), so that the ankle stays on the leg
-/// axis: hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
+/// hip-ankle line and the shank the angle beta (law of cosines, evaluated as atan2 of the
+/// triangle's area for precision), so that the ankle stays on the leg axis: hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
 /// For a == b this is the branch above exactly (alpha = beta = lambda).
 inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegGeometry{}) {
   double roll_p = 0.0, pitch_p = 0.0;
@@ -81,10 +81,18 @@ inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegG
   if (geo.thigh == geo.shank) {
     alpha = beta = std::acos(1.0 - eta);  // eq. (2)
   } else {
-    const double a = geo.thigh, b = geo.shank;
-    const double d = std::clamp((a + b) * (1.0 - eta), std::fabs(a - b), a + b);
-    alpha = std::acos(std::clamp((a * a + d * d - b * b) / (2.0 * a * d), -1.0, 1.0));
-    beta = std::acos(std::clamp((b * b + d * d - a * a) / (2.0 * b * d), -1.0, 1.0));
+    // Triangle thigh a, shank b, hip-to-ankle d: 4 K = sqrt((a+b+d)(d+b-a)(d+a-b)(a+b-d)) with K
+    // its area (Heron), tan(alpha) = 4K / (a^2 + d^2 - b^2), tan(beta) = 4K / (b^2 + d^2 - a^2).
+    // atan2 with (a + b - d) = (a + b) eta keeps full precision near the straight leg.
+    const double a = geo.thigh, b = geo.shank, sum = a + b;
+    double d = sum * (1.0 - eta), gap = sum * eta;
+    if (d < std::fabs(a - b)) {
+      d = std::fabs(a - b);
+      gap = sum - d;
+    }
+    const double k4 = std::sqrt(std::max(0.0, (sum + d) * (d + b - a) * (d + a - b) * gap));
+    alpha = std::atan2(k4, a * a + d * d - b * b);
+    beta = std::atan2(k4, b * b + d * d - a * a);
   }
   LegJoints j;
   j.hip_yaw = in.leg_yaw;                              // (3)

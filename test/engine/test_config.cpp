@@ -1,0 +1,125 @@
+// Configuration: Table I defaults, validation naming the parameter and range, the YAML loader.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "omni_gait/config_validation.h"
+#include "omni_gait/engine.h"
+#include "yaml_config.h"
+
+using namespace omni_gait;
+
+namespace {
+std::string writeTemp(const std::string& text) {
+  char name[] = "/tmp/omni_gait_cfgXXXXXX";
+  const int fd = mkstemp(name);
+  EXPECT_GE(fd, 0);
+  ::close(fd);
+  std::ofstream(name) << text;
+  return name;
+}
+}  // namespace
+
+TEST(Config, DefaultsAreTableIAndValid) {
+  const GaitConfig c;
+  EXPECT_EQ(c.C1, 0.02);
+  EXPECT_EQ(c.C8, 0.3);
+  EXPECT_EQ(c.Ct1, 2.3876);
+  EXPECT_EQ(c.C20, -0.07);
+  EXPECT_EQ(c.C21, 3.5);
+  EXPECT_EQ(c.C25, 0.09);
+  EXPECT_EQ(c.T0, 0.01);
+  EXPECT_TRUE(validate(c).ok()) << validate(c).message;
+  EXPECT_EQ(gaitParams().size(), 30u);
+  EXPECT_STREQ(findGaitParam("C14")->denotation, "Turning Lateral Swing Amplitude Offset");
+  EXPECT_EQ(findGaitParam("C28"), nullptr);
+}
+
+TEST(Config, DynapedYamlIsTableIVerbatim) {
+  GaitConfig c;
+  c.C8 = 0.11;  // overwritten by the file
+  ArmConfig a;
+  std::string err;
+  ASSERT_TRUE(loadConfigYaml(OMNI_GAIT_SOURCE_DIR "/config/dynaped.yaml", &c, &a, &err)) << err;
+  const GaitConfig table1;
+  for (const ParamInfo& p : gaitParams()) EXPECT_EQ(c.*(p.member), table1.*(p.member)) << p.name;
+}
+
+struct BadCase {
+  const char* name;
+  void (*mutate)(GaitConfig&);
+  const char* parameter;
+  const char* text;  // a fragment the message must contain
+};
+
+TEST(Config, ValidationNamesParameterAndRange) {
+  const BadCase cases[] = {
+      {"nan", [](GaitConfig& c) { c.C8 = NAN; }, "C8", "not finite"},
+      {"inf", [](GaitConfig& c) { c.C25 = INFINITY; }, "C25", "not finite"},
+      {"C21 <= 0", [](GaitConfig& c) { c.C21 = 0.0; }, "C21", "(0, 100]"},
+      {"C6 > C1", [](GaitConfig& c) { c.C6 = 0.05; }, "C6", "C1"},
+      {"Ct0 >= Ct1", [](GaitConfig& c) { c.Ct0 = 2.5; }, "Ct1", "Ct0"},
+      {"Ct1 >= pi", [](GaitConfig& c) { c.Ct1 = 3.2; }, "Ct1", "(0, 3.14159)"},
+      {"Ct0 < 0", [](GaitConfig& c) { c.Ct0 = -0.1; }, "Ct0", "[0, 3.14159)"},
+      {"C22 = 0", [](GaitConfig& c) { c.C22 = 0.0; }, "C22", "(0, 1]"},
+      {"eta > 1", [](GaitConfig& c) { c.C8 = 0.95; }, "C8", "exceeds 1"},
+      {"T0", [](GaitConfig& c) { c.T0 = -0.01; }, "nominal_period", "(0, 1]"},
+      {"phase stalls", [](GaitConfig& c) { c.C26 = -0.1; }, "C26", "must be above 0"},
+      {"C2 huge", [](GaitConfig& c) { c.C2 = 3.0; }, "C2", "[-1, 1]"},
+      {"C10 negative", [](GaitConfig& c) { c.C10 = -0.1; }, "C10", "[0, 1]"},
+  };
+  for (const BadCase& bc : cases) {
+    GaitConfig c;
+    bc.mutate(c);
+    const ConfigError e = validate(c);
+    EXPECT_FALSE(e.ok()) << bc.name;
+    EXPECT_EQ(e.parameter, bc.parameter) << bc.name << ": " << e.message;
+    EXPECT_NE(e.message.find(bc.parameter), std::string::npos) << e.message;
+    EXPECT_NE(e.message.find(bc.text), std::string::npos) << bc.name << ": " << e.message;
+    EXPECT_EQ(e.message.find('\n'), std::string::npos) << "one line";
+  }
+}
+
+TEST(Config, EngineRefusesInvalidSetAsAWholeAndKeepsLastValid) {
+  GaitEngine engine;
+  GaitConfig bad;
+  bad.C8 = 0.2;   // a valid change ...
+  bad.C21 = -1;   // ... with an invalid one: nothing of it applies
+  const ConfigError e = engine.setConfig(bad);
+  EXPECT_FALSE(e.ok());
+  EXPECT_EQ(e.parameter, "C21");
+  EXPECT_EQ(engine.targetConfig().C8, 0.3);
+  EXPECT_EQ(engine.config().C21, 3.5);
+  EXPECT_THROW(GaitEngine{bad}, std::invalid_argument);
+}
+
+TEST(Config, YamlLoaderErrors) {
+  GaitConfig c;
+  ArmConfig a;
+  std::string err;
+  EXPECT_FALSE(loadConfigYaml("/nonexistent/x.yaml", &c, &a, &err));
+  EXPECT_NE(err.find("cannot read"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("C1: [0.1\n"), &c, &a, &err));
+  EXPECT_NE(err.find("malformed"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("C28: 0.1\n"), &c, &a, &err));
+  EXPECT_NE(err.find("unknown parameter 'C28'"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("C8: high\n"), &c, &a, &err));
+  EXPECT_NE(err.find("C8 is not a number"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("C8: .nan\n"), &c, &a, &err));
+  EXPECT_NE(err.find("C8"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("- 1\n- 2\n"), &c, &a, &err));
+  EXPECT_NE(err.find("not a map"), std::string::npos) << err;
+  EXPECT_FALSE(loadConfigYaml(writeTemp("C6: 0.5\nC8: 0.1\n"), &c, &a, &err));
+  EXPECT_NE(err.find("C6"), std::string::npos) << err;
+  EXPECT_EQ(c.C8, 0.3) << "nothing half-applied";
+  EXPECT_FALSE(loadConfigYaml(writeTemp("arm_halt_extension: 2\n"), &c, &a, &err));
+  EXPECT_NE(err.find("arm_halt_extension"), std::string::npos) << err;
+  // Node keys are accepted and skipped; arm keys load.
+  ASSERT_TRUE(loadConfigYaml(writeTemp("C8: 0.07\nrate: 100\nmax_velocity: {x: 0.3}\narm_swing: 0.2\n"), &c, &a, &err)) << err;
+  EXPECT_EQ(c.C8, 0.07);
+  EXPECT_EQ(a.swing, 0.2);
+}

@@ -1,0 +1,93 @@
+// Control Interface, eqs. (20)-(25) (gait-equations.md, "Control Interface").
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "omni_gait/control_interface.h"
+#include "test_util.h"
+
+using namespace omni_gait;
+
+TEST(ControlInterface, PNormBoundEq20) {
+  // Inside the p-norm ball: unchanged. (0.5, 0.5, 0.5) with p = 3.5 has norm 0.5 * 3^(1/3.5).
+  const Eigen::Vector3d a(0.5, 0.5, 0.5);
+  EXPECT_NEAR(pNorm(a, 3.5), 0.5 * std::pow(3.0, 1 / 3.5), 1e-15);
+  EXPECT_EQ(boundVelocity(a, 3.5), a);
+  // Outside: divided by the norm, so the result has norm 1.
+  const Eigen::Vector3d b(1.0, 0.8, -0.6);
+  const double n = std::pow(1 + std::pow(0.8, 3.5) + std::pow(0.6, 3.5), 1 / 3.5);
+  EXPECT_LT((boundVelocity(b, 3.5) - b / n).norm(), 1e-15);
+  EXPECT_NEAR(pNorm(boundVelocity(b, 3.5), 3.5), 1.0, 1e-15);
+  // p = 1 and p = 2.
+  EXPECT_NEAR(pNorm(Eigen::Vector3d(0.3, -0.4, 0.2), 1.0), 0.9, 1e-15);
+  EXPECT_NEAR(pNorm(Eigen::Vector3d(3, 4, 0), 2.0), 5.0, 1e-15);
+  // Huge finite values do not overflow; the result stays inside [-1, 1]^3.
+  const Eigen::Vector3d h = boundVelocity(Eigen::Vector3d(1e300, -1e300, 0), 3.5);
+  EXPECT_TRUE(h.allFinite());
+  EXPECT_NEAR(h.x(), std::pow(2.0, -1 / 3.5), 1e-15);
+  EXPECT_EQ(boundVelocity(Eigen::Vector3d::Zero(), 3.5), Eigen::Vector3d::Zero());
+}
+
+TEST(ControlInterface, BoundStaysInUnitCubeForAnyP) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-5, 5), up(0.2, 20);
+  for (int i = 0; i < 10000; ++i) {
+    const Eigen::Vector3d v(u(rng), u(rng), u(rng));
+    const Eigen::Vector3d b = boundVelocity(v, up(rng));
+    EXPECT_LE(b.cwiseAbs().maxCoeff(), 1.0 + 1e-12);
+  }
+}
+
+TEST(ControlInterface, SlewEqs21To23) {
+  const GaitConfig c;  // C22 = 0.0085, C23 = 0.01, C24 = 0.009
+  const Eigen::Vector3d V(0.1, 0.2, -0.3);
+  const Eigen::Vector3d s = slewVelocity(V, Eigen::Vector3d(1, 0.2 + 0.004, -1), c, 1.0);
+  EXPECT_NEAR(s.x(), 0.1 + 0.0085, 1e-15);
+  EXPECT_NEAR(s.y(), 0.204, 1e-15) << "a step smaller than the limit is taken whole";
+  EXPECT_NEAR(s.z(), -0.3 - 0.009, 1e-15);
+  const Eigen::Vector3d h = slewVelocity(V, Eigen::Vector3d(1, 1, 1), c, 0.5);
+  EXPECT_NEAR(h.x(), 0.1 + 0.00425, 1e-15) << "scaled by dt / T0";
+  // Reaching the target exactly (the stop waits for V == 0).
+  Eigen::Vector3d v(0.05, -0.033, 0.02);
+  for (int k = 0; k < 20; ++k) v = slewVelocity(v, Eigen::Vector3d::Zero(), c, 1.0);
+  EXPECT_TRUE(v.isZero(0.0));
+}
+
+TEST(ControlInterface, PhaseStepEq24AndWrapEq25) {
+  GaitConfig c;
+  c.C27 = -0.01;
+  EXPECT_NEAR(phaseStep(c, Eigen::Vector3d(-0.5, 0.4, 1), 1.0), 0.09 + 0.5 * 0.008 - 0.4 * 0.01, 1e-15);
+  EXPECT_NEAR(phaseStep(c, Eigen::Vector3d(0, 0, 0), 2.0), 0.18, 1e-15);
+  EXPECT_EQ(wrapPhase(1.0), 1.0);
+  EXPECT_EQ(wrapPhase(-M_PI), -M_PI);
+  EXPECT_EQ(wrapPhase(M_PI), M_PI - 2 * M_PI) << "[departs] wraps at tau >= pi";
+  EXPECT_EQ(wrapPhase(3.2), 3.2 - 2 * M_PI);
+  EXPECT_NEAR(wrapPhase(10.0), 10.0 - 4 * M_PI, 1e-15);
+  EXPECT_NEAR(wrapPhase(-10.0), -10.0 + 4 * M_PI, 1e-15);
+  for (double t = -50; t < 50; t += 0.37) {
+    const double w = wrapPhase(t);
+    EXPECT_GE(w, -M_PI);
+    EXPECT_LT(w, M_PI);
+  }
+}
+
+TEST(ControlInterface, TickOrderMatchesReference) {
+  // bound (20), slew (21)-(23), then phase step (24) with the new V and wrap (25).
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-2, 2);
+  for (int trial = 0; trial < 50; ++trial) {
+    const GaitConfig c = test_util::randomConfig(rng);
+    const ref::Params P = test_util::toRef(c);
+    ControlState s;
+    ref::State r;
+    for (int k = 0; k < 500; ++k) {
+      const Eigen::Vector3d target(u(rng), u(rng), u(rng));
+      s = controlStep(s, target, c, 1.0);
+      ref::tick(P, &r, target.x(), target.y(), target.z(), 1.0);
+      ASSERT_NEAR(s.V.x(), r.vx, 1e-14);
+      ASSERT_NEAR(s.V.y(), r.vy, 1e-14);
+      ASSERT_NEAR(s.V.z(), r.vphi, 1e-14);
+      ASSERT_NEAR(s.tau, r.tau, 1e-12);
+    }
+  }
+}

@@ -1,0 +1,61 @@
+// Shared helpers of the engine tests: random valid configurations and the reference's params.
+#pragma once
+
+#include <random>
+
+#include "omni_gait/config.h"
+#include "omni_gait/config_validation.h"
+#include "reference_gait.h"
+
+namespace test_util {
+
+/// A random configuration inside the validated ranges (seeded).
+inline omni_gait::GaitConfig randomConfig(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  auto in = [&](double lo, double hi) { return lo + (hi - lo) * u(rng); };
+  omni_gait::GaitConfig c;
+  c.C1 = in(0.0, 0.1);
+  c.C2 = in(-0.2, 0.2);
+  c.C3 = in(-0.1, 0.1);
+  c.C4 = in(-0.1, 0.1);
+  c.C5 = in(-0.1, 0.1);
+  c.C6 = in(0.0, c.C1);
+  c.C7 = in(0.0, 0.05);
+  c.C8 = in(0.0, 0.4);
+  c.C9 = in(0.0, 0.2);
+  c.Ct0 = in(0.0, 0.5);
+  c.Ct1 = in(c.Ct0 + 0.5, 3.0);
+  c.C10 = in(0.0, 0.3);
+  c.C11 = in(0.0, 0.3);
+  c.C12 = in(0.0, 0.2);
+  c.C13 = in(0.0, 0.1);
+  c.C14 = in(0.0, 0.1);
+  c.C15 = in(0.0, 0.3);
+  c.C16 = in(0.0, 0.1);
+  c.C17 = in(0.0, 0.08);
+  c.C18 = in(-0.1, 0.1);
+  c.C19 = in(-0.1, 0.1);
+  c.C20 = in(-0.1, 0.1);
+  c.C21 = in(1.0, 6.0);
+  c.C22 = in(0.002, 0.02);
+  c.C23 = in(0.002, 0.02);
+  c.C24 = in(0.002, 0.02);
+  c.C25 = in(0.05, 0.15);
+  c.C26 = in(-0.02, 0.02);
+  c.C27 = in(-0.02, 0.02);
+  return c;
+}
+
+/// The reference implementation's parameters for `c`.
+inline ref::Params toRef(const omni_gait::GaitConfig& c) {
+  ref::Params P;
+  const double v[28] = {0,     c.C1,  c.C2,  c.C3,  c.C4,  c.C5,  c.C6,  c.C7,  c.C8,  c.C9,
+                        c.C10, c.C11, c.C12, c.C13, c.C14, c.C15, c.C16, c.C17, c.C18, c.C19,
+                        c.C20, c.C21, c.C22, c.C23, c.C24, c.C25, c.C26, c.C27};
+  for (int i = 0; i < 28; ++i) P.C[i] = v[i];
+  P.t0 = c.Ct0;
+  P.t1 = c.Ct1;
+  return P;
+}
+
+}  // namespace test_util

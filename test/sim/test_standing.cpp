@@ -1,0 +1,175 @@
+// Whole-robot tests of the simulator core: standing in the halt pose, falling with torque off,
+// determinism, pushes, reset and blow-up recovery.
+#include <omni_gait/engine.h>
+
+#include <cmath>
+
+#include "sim_fixture.h"
+
+namespace omni_gait_sim {
+namespace {
+
+/// Commands the halt pose of config/dynaped.yaml (GaitConfig defaults = Table I) to every joint.
+void holdHaltPose(Simulator* s) {
+  omni_gait::GaitEngine engine{omni_gait::GaitConfig{}};
+  const omni_gait::GaitOutput o = engine.step(0.01, omni_gait::GaitInput{});
+  for (int side = 0; side < 2; ++side) {
+    const std::string prefix = side == 0 ? "right_" : "left_";
+    for (int j = 0; j < omni_gait::LegJoints::kSize; ++j)
+      s->setTarget(s->jointIndex(prefix + omni_gait::kLegJointNames[j]), o.legs[side][j]);
+    for (int j = 0; j < omni_gait::ArmJoints::kSize; ++j)
+      s->setTarget(s->jointIndex(prefix + omni_gait::kArmJointNames[j]), o.arms[side][j]);
+  }
+}
+
+void run(Simulator* s, double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / s->dt()));
+  for (int i = 0; i < n; ++i) ASSERT_EQ(s->step(), StepResult::kOk);
+}
+
+TEST(Standing, HaltPoseStandsTenSeconds) {
+  auto s = makeSim();
+  holdHaltPose(s.get());
+  const double h0 = s->state().base.translation().z();
+  double lowest = h0;
+  for (int i = 0; i < 10000; ++i) {
+    ASSERT_EQ(s->step(), StepResult::kOk);
+    ASSERT_FALSE(s->state().fallen) << "fell at t = " << s->state().time;
+    lowest = std::min(lowest, s->state().base.translation().z());
+  }
+  const SimState& st = s->state();
+  const Eigen::Vector3d z = st.base.linear().col(2);
+  EXPECT_GT(z.z(), std::cos(0.1)) << "trunk tilted by more than 0.1 rad";
+  EXPECT_GT(lowest, h0 - 0.02) << "trunk sank by more than 2 cm";
+  EXPECT_LT(st.base.translation().head<2>().norm(), 0.02) << "trunk drifted";
+  EXPECT_LT(st.base_linear_velocity.norm(), 0.01) << "not at rest";
+  EXPECT_GT(st.contacts, 0);
+}
+
+TEST(Standing, FallsWithTorqueOff) {
+  auto s = makeSim();
+  holdHaltPose(s.get());
+  s->setTorqueEnabled(false);
+  bool fallen = false;
+  for (int i = 0; i < 5000 && !fallen; ++i) {
+    ASSERT_EQ(s->step(), StepResult::kOk);
+    fallen = s->state().fallen;
+  }
+  EXPECT_TRUE(fallen);
+}
+
+TEST(Standing, TwoRunsAreIdentical) {
+  auto a = makeSim();
+  auto b = makeSim();
+  holdHaltPose(a.get());
+  holdHaltPose(b.get());
+  // Something happens: a push to the side midway.
+  for (int i = 0; i < 2000; ++i) {
+    if (i == 500) {
+      std::string e;
+      ASSERT_TRUE(a->push("base_link", Eigen::Vector3d(0, 1.0, 0), 0.05, &e));
+      ASSERT_TRUE(b->push("base_link", Eigen::Vector3d(0, 1.0, 0), 0.05, &e));
+    }
+    a->step();
+    b->step();
+    const SimState& sa = a->state();
+    const SimState& sb = b->state();
+    ASSERT_EQ(sa.position, sb.position) << "step " << i;
+    ASSERT_EQ(sa.velocity, sb.velocity) << "step " << i;
+    ASSERT_TRUE(sa.base.matrix() == sb.base.matrix()) << "step " << i;
+  }
+  // A reset reproduces a fresh start exactly.
+  a->reset();
+  auto c = makeSim();
+  holdHaltPose(a.get());
+  holdHaltPose(c.get());
+  for (int i = 0; i < 300; ++i) {
+    a->step();
+    c->step();
+  }
+  EXPECT_EQ(a->state().velocity, c->state().velocity);
+  EXPECT_TRUE(a->state().base.translation() - Eigen::Vector3d(0, 0, 0) == c->state().base.translation());
+}
+
+// In free fall without gravity, momentum changes by the impulse exactly (servo torques are
+// internal forces).
+TEST(Push, ChangesMomentumByTheImpulseInFreeSpace) {
+  SimConfig cfg = projectSimConfig();
+  cfg.gravity = 0.0;
+  cfg.start_clearance = 0.5;
+  auto s = makeSim(cfg);
+  holdHaltPose(s.get());
+  run(s.get(), 0.05);
+  const Eigen::Vector3d p0 = s->linearMomentum();
+  const Eigen::Vector3d J(3.0, -2.0, 1.0);
+  std::string e;
+  ASSERT_TRUE(s->push("left_forearm", J, 0.02, &e)) << e;
+  run(s.get(), 0.03);
+  EXPECT_LT((s->linearMomentum() - p0 - J).norm(), 1e-6 * J.norm());
+}
+
+// Standing, a short push: the only other external forces are gravity and the contacts, whose
+// friction impulse is bounded by mu times the normal impulse (= dp_z + m g T).
+TEST(Push, ChangesMomentumByTheImpulseStanding) {
+  auto s = makeSim();
+  holdHaltPose(s.get());
+  run(s.get(), 1.0);
+  const double m = s->model().totalMass();
+  const Eigen::Vector3d p0 = s->linearMomentum();
+  const Eigen::Vector3d J(1.5, 0.5, 0.0);
+  const double T = 0.005;
+  std::string e;
+  ASSERT_TRUE(s->push("base_link", J, T, &e)) << e;
+  run(s.get(), T);
+  const Eigen::Vector3d dp = s->linearMomentum() - p0;
+  const double normal_impulse = dp.z() + m * 9.81 * T;
+  EXPECT_GE(normal_impulse, -1e-9);
+  const double bound = s->config().mu * normal_impulse * std::sqrt(2.0) + 1e-6;
+  EXPECT_LT((dp.head<2>() - J.head<2>()).norm(), bound)
+      << "dp = " << dp.transpose() << ", friction bound " << bound;
+  EXPECT_GT(dp.x(), 0.8 * J.x());
+  // And the trunk moves the way it was pushed.
+  EXPECT_GT(s->state().base_linear_velocity.x(), 0.0);
+}
+
+TEST(Push, RejectsBadRequests) {
+  auto s = makeSim();
+  std::string e;
+  EXPECT_FALSE(s->push("no_such_link", Eigen::Vector3d(1, 0, 0), 0.1, &e));
+  EXPECT_NE(e.find("no_such_link"), std::string::npos);
+  EXPECT_FALSE(s->push("base_link", Eigen::Vector3d(NAN, 0, 0), 0.1, &e));
+  EXPECT_FALSE(s->push("base_link", Eigen::Vector3d(1, 0, 0), -1.0, &e));
+  EXPECT_FALSE(s->push("base_link", Eigen::Vector3d(1e6, 0, 0), 0.1, &e));
+}
+
+TEST(Reset, StandsAgainAfterAFall) {
+  auto s = makeSim();
+  holdHaltPose(s.get());
+  s->setTorqueEnabled(false);
+  run(s.get(), 3.0);
+  ASSERT_TRUE(s->state().fallen);
+  s->setTorqueEnabled(true);
+  const double t = s->state().time;
+  s->reset();
+  EXPECT_FALSE(s->state().fallen);
+  EXPECT_NEAR(s->state().time, t, 1e-12) << "time continues over a reset";
+  run(s.get(), 2.0);
+  EXPECT_FALSE(s->state().fallen);
+  EXPECT_EQ(s->state().resets, 1u);
+}
+
+TEST(BlowUp, NonFiniteStateIsDetectedAndReset) {
+  auto s = makeSim();
+  holdHaltPose(s.get());
+  run(s.get(), 0.1);
+  dBodySetLinearVel(s->body(3), NAN, 0, 0);
+  EXPECT_EQ(s->step(), StepResult::kBlowUp);
+  EXPECT_EQ(s->state().blowups, 1u);
+  EXPECT_EQ(s->state().resets, 1u);
+  for (double v : s->state().velocity) EXPECT_TRUE(std::isfinite(v));
+  run(s.get(), 1.0);
+  EXPECT_FALSE(s->state().fallen);
+}
+
+}  // namespace
+}  // namespace omni_gait_sim
