@@ -32,8 +32,14 @@ target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_D
 
 # One file per part of the project, each owned by its issue.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
-include(cmake/sim.cmake OPTIONAL)     # URDF + ODE simulator node
-include(cmake/node.cmake OPTIONAL)    # gait_node
+option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator" ON)
+option(OMNI_GAIT_BUILD_NODE "Build the gait node" ON)
+if(OMNI_GAIT_BUILD_SIM)
+  include(cmake/sim.cmake OPTIONAL)   # URDF + ODE simulator node
+endif()
+if(OMNI_GAIT_BUILD_NODE)
+  include(cmake/node.cmake OPTIONAL)  # gait_node
+endif()
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
