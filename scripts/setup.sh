@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what omni_gait needs from Debian 12 (apt; ROS 1 from Debian's own packages) when it is
 # missing, then builds the catkin workspace. Prints the workspace path on its last line.
-#   OMNI_GAIT_WS   workspace folder (default: <repo>/.ws, ignored by git)
+#   OMNI_GAIT_WS          workspace folder (default: <repo>/.ws, ignored by git)
+#   OMNI_GAIT_CMAKE_ARGS  extra CMake arguments, e.g. -DOMNI_GAIT_BUILD_SIM=OFF
 set -euo pipefail
 repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 ws=${OMNI_GAIT_WS:-$repo/.ws}
@@ -31,7 +32,8 @@ ln -sfn "$repo" "$ws/src/omni_gait"
 cd "$ws"
 log="$ws/build.log"
 echo "setup: building $ws (log: $log)" >&2
-if ! catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release -j2 "$@" >"$log" 2>&1; then
+# shellcheck disable=SC2086
+if ! catkin_make -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCMAKE_BUILD_TYPE=Release ${OMNI_GAIT_CMAKE_ARGS:-} -j2 >"$log" 2>&1; then
   tail -n 60 "$log" >&2
   echo "setup: build failed (see $log)" >&2
   exit 1

@@ -8,7 +8,7 @@ ws=$("$repo/scripts/setup.sh" | tail -n 1)
 cd "$ws"
 rm -rf "$ws/build/test_results"
 set +e
-catkin_make run_tests -DPYTHON_EXECUTABLE=/usr/bin/python3 -j2 2>&1 | tee "$ws/test.log" |
+catkin_make run_tests -DPYTHON_EXECUTABLE=/usr/bin/python3 ${OMNI_GAIT_CMAKE_ARGS:-} -j2 2>&1 | tee "$ws/test.log" |
   grep -E "^\[ *(RUN|OK|FAILED|PASSED|  FAILED) *\]|^\[(ROSTEST|ROSUNIT)\]|FAILURE|Error" || true
 set -e
 /usr/bin/python3 "$repo/scripts/count_results.py" "$ws/build/test_results"

@@ -36,14 +36,19 @@ inline constexpr const char* kArmJointNames[ArmJoints::kSize] = {"shoulder_pitch
 
 /// Arm Interface: mu = acos(1 - extension) (the arm's analogue of eq. (2), equal upper and lower
 /// arm); shoulder_pitch = pitch + mu, elbow = -2 mu (the forearm folds forward),
-/// shoulder_roll = roll.
-inline ArmJoints armInterface(const ArmParams& in) {
-  const double mu = std::acos(1.0 - std::clamp(in.extension, 0.0, 1.0));
+/// shoulder_roll = roll. This overload takes mu = armFold(in.extension), computed by the caller.
+inline ArmJoints armInterface(const ArmParams& in, double mu) {
   ArmJoints j;
   j.shoulder_pitch = in.pitch + mu;
   j.shoulder_roll = in.roll;
   j.elbow = -2.0 * mu;
   return j;
 }
+
+/// The arm's fold angle mu = acos(1 - extension), extension clamped to [0, 1] [rad].
+inline double armFold(double extension) { return std::acos(1.0 - std::clamp(extension, 0.0, 1.0)); }
+
+/// Arm Interface, computing mu from in.extension.
+inline ArmJoints armInterface(const ArmParams& in) { return armInterface(in, armFold(in.extension)); }
 
 }  // namespace omni_gait

@@ -148,6 +148,7 @@ class GaitEngine {
     for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = paramSlewRate(gaitParams()[i].name);
     active_ = from_ = target_ = config;
     speed_limit_ = target_speeds_ = steadyFullSpeedJointSpeeds(config, options.geometry, options.arms);
+    arm_fold_ = armFold(options.arms.halt_extension);
     reset();
   }
 
@@ -156,6 +157,8 @@ class GaitEngine {
   void reset() {
     active_ = from_ = target_;
     speed_limit_ = target_speeds_;
+    updateMaxSpeed();
+    bounded_p_ = 0.0;  // recompute (20) on the next tick
     transition_time_ = transition_elapsed_ = 0.0;
     control_ = ControlState{};
     last_target_.setZero();
@@ -188,6 +191,7 @@ class GaitEngine {
     target_ = config.get();
     speed_limit_ = JointSpeeds::max(speed_limit_, config.speeds());
     target_speeds_ = config.speeds();
+    updateMaxSpeed();
     double duration = options_.min_transition;
     for (std::size_t i = 0; i < kNumGaitParams; ++i) {
       const auto m = gaitParams()[i].member;
@@ -198,6 +202,7 @@ class GaitEngine {
     if (!(duration > 0.0)) {
       active_ = target_;
       speed_limit_ = target_speeds_;
+      updateMaxSpeed();
     }
   }
 
@@ -242,20 +247,25 @@ class GaitEngine {
     }
     if (state_ != MotionState::kHalted) {
       const bool slowing = !walk || state_ == MotionState::kStopping;
-      const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : last_target_;
+      // The p-norm bound (20), computed again only when the command or C21 changed.
+      if (!(last_target_ == raw_target_) || c.C21 != bounded_p_) {
+        raw_target_ = last_target_;
+        bounded_p_ = c.C21;
+        bounded_target_ = boundVelocity(raw_target_, c.C21);
+      }
+      const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : bounded_target_;
       const double tau_before = control_.tau;
       const Eigen::Vector3d V_before = control_.V;
+      control_.V = slewVelocity(V_before, target, c, scale);  // (21)-(23)
       double advance;
       if (options_.pure) {
-        control_ = controlStep(control_, target, c, scale);  // (20)-(25) as printed
-        advance = phaseStep(c, control_.V, scale);
+        advance = phaseStep(c, control_.V, scale);  // (24) as printed
       } else {
         // Eq. (24) integrated over the tick with the trapezoid rule: exact for the linear slew of
         // (21)-(23), so the phase in seconds does not depend on the control rate.
-        control_.V = slewVelocity(V_before, boundVelocity(target, c.C21), c, scale);
         advance = 0.5 * (phaseStep(c, V_before, scale) + phaseStep(c, control_.V, scale));
-        control_.tau = wrapPhase(control_.tau + advance);
       }
+      control_.tau = wrapPhase(control_.tau + advance);  // (25)
       // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
       double past_exchange = -1.0;
       if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
@@ -301,7 +311,10 @@ class GaitEngine {
       active_.*(p.member) = s >= 1.0 ? target_.*(p.member)
                                      : from_.*(p.member) + s * (target_.*(p.member) - from_.*(p.member));
     }
-    if (s >= 1.0) speed_limit_ = target_speeds_;
+    if (s >= 1.0) {
+      speed_limit_ = target_speeds_;
+      updateMaxSpeed();
+    }
   }
 
   /// Motion Pattern (10)-(19), blended with the halt pose, then Leg / Arm Interface and limits.
@@ -310,13 +323,19 @@ class GaitEngine {
     const Eigen::Vector3d& V = control_.V;
     const double tau = control_.tau;
     GaitOutput out;
+    // Phase terms shared by the legs and arms: the hip swing (17) is the same for both legs, and
+    // sin of the left leg phase wrap(tau + pi) is -sin(tau).
+    const double hip = hipSwing(c, tau);
+    const double sin_tau = std::sin(tau);
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
       const double sigma = legSign(side);
+      const double t = legPhase(tau, side);
+      const double gamma = swingGamma(c, t);
       const LegParams halt = haltPosition(c, sigma);
       LegParams p = halt;
       if (blend_ > 0.0) {
-        const LegParams full = motionPattern(c, tau, V, side);
+        const LegParams full = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
         p.eta = halt.eta + blend_ * (full.eta - halt.eta);
         p.leg_roll = halt.leg_roll + blend_ * (full.leg_roll - halt.leg_roll);
         p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
@@ -329,29 +348,28 @@ class GaitEngine {
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
       ArmParams a = arm_halt;
       if (!options_.pure && blend_ > 0.0) {
-        const ArmParams full = armPattern(options_.arms, c, tau, V, side);
+        const ArmParams full = armPattern(options_.arms, gamma, V, sigma);
         a.pitch = arm_halt.pitch + blend_ * (full.pitch - arm_halt.pitch);
       }
       out.arm_params[s] = a;
-      out.arms[s] = armInterface(a);
+      out.arms[s] = armInterface(a, arm_fold_);
 
       if (!options_.pure) {
         // Joint limits, then the continuity guarantee: no joint faster than in steady walking
-        // at full speed (joint_speed_bound.h).
+        // at full speed (joint_speed_bound.h); max_speed_ is the smaller of the two speeds.
         for (int j = 0; j < LegJoints::kSize; ++j) {
-          const double prev = have_previous_ ? previous_.legs[s][j] : out.legs[s][j];
-          const double q = applyLimit(options_.limits.legs[s][j], out.legs[s][j], prev, dt);
-          const double step = speed_limit_.legs[s][j] * dt;
-          out.legs[s][j] = have_previous_ ? std::clamp(q, prev - step, prev + step) : q;
+          const JointLimit& l = options_.limits.legs[s][j];
+          out.legs[s][j] = limitJoint(out.legs[s][j], l, previous_legs_[s][j], max_speed_.legs[s][j] * dt);
+          previous_legs_[s][j] = out.legs[s][j];
         }
         for (int j = 0; j < ArmJoints::kSize; ++j) {
-          const double prev = have_previous_ ? previous_.arms[s][j] : out.arms[s][j];
-          const double q = applyLimit(options_.limits.arms[s][j], out.arms[s][j], prev, dt);
-          const double step = speed_limit_.arms[s][j] * dt;
-          out.arms[s][j] = have_previous_ ? std::clamp(q, prev - step, prev + step) : q;
+          const JointLimit& l = options_.limits.arms[s][j];
+          out.arms[s][j] = limitJoint(out.arms[s][j], l, previous_arms_[s][j], max_speed_.arms[s][j] * dt);
+          previous_arms_[s][j] = out.arms[s][j];
         }
       }
     }
+    have_previous_ = true;
     out.tau = tau;
     out.V = V;
     out.blend = blend_;
@@ -361,9 +379,23 @@ class GaitEngine {
                                                  : Support::kLeft;
     out.rejected_inputs = rejected_inputs_;
     out.rejected_dt = rejected_dt_;
-    previous_ = out;
-    have_previous_ = true;
     return out;
+  }
+
+  /// Position limits, then at most `step` from the previous target (none before the first tick).
+  double limitJoint(double target, const JointLimit& l, double previous, double step) const {
+    const double q = std::clamp(target, l.lower, l.upper);
+    return have_previous_ ? std::clamp(q, previous - step, previous + step) : q;
+  }
+
+  /// Updates max_speed_ = min(joint speed limit, continuity bound in force).
+  void updateMaxSpeed() {
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < LegJoints::kSize; ++j)
+        max_speed_.legs[s][j] = std::min(options_.limits.legs[s][j].velocity, speed_limit_.legs[s][j]);
+      for (int j = 0; j < ArmJoints::kSize; ++j)
+        max_speed_.arms[s][j] = std::min(options_.limits.arms[s][j].velocity, speed_limit_.arms[s][j]);
+    }
   }
 
   EngineOptions options_;
@@ -375,8 +407,14 @@ class GaitEngine {
   Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();
   MotionState state_ = MotionState::kHalted;
   double blend_ = 0.0;
-  GaitOutput previous_{};
+  JointSpeeds max_speed_{};    // [rad/s]
+  std::array<std::array<double, LegJoints::kSize>, 2> previous_legs_{};  // last leg targets [rad]
+  std::array<std::array<double, ArmJoints::kSize>, 2> previous_arms_{};  // last arm targets [rad]
   bool have_previous_ = false;
+  double arm_fold_ = 0.0;      // armFold(options_.arms.halt_extension) [rad]
+  Eigen::Vector3d raw_target_ = Eigen::Vector3d::Zero();      // last valid V~
+  Eigen::Vector3d bounded_target_ = Eigen::Vector3d::Zero();  // (20) of raw_target_
+  double bounded_p_ = 0.0;     // C21 that bounded_target_ was computed with
   std::uint64_t rejected_inputs_ = 0, rejected_dt_ = 0;
 };
 

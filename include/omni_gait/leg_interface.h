@@ -45,20 +45,46 @@ struct LegGeometry {
   double shank = 0.22;  ///< knee axis to ankle pitch axis [m]
 };
 
+namespace detail {
+
+/// sin and cos of x [rad] for the Leg Interface's angles: Taylor polynomials of degree 17 and 16
+/// for |x| <= pi/4 (truncation error below 3e-18, results within a few ulp of libm, about a
+/// third of its cost), libm beyond. Real-time safe.
+inline void sinCos(double x, double* s, double* c) {
+  if (!(std::fabs(x) <= 0.78539816339744831)) {
+    *s = std::sin(x);
+    *c = std::cos(x);
+    return;
+  }
+  const double z = x * x;
+  *s = x + x * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
+       z * (-1.0 / 39916800 + z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000 +
+       z * (1.0 / 355687428096000))))))));
+  *c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 +
+       z * (-1.0 / 3628800 + z * (1.0 / 479001600 + z * (-1.0 / 87178291200 +
+       z * (1.0 / 20922789888000))))))));
+}
+
+}  // namespace detail
+
 /// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
 /// in the hip frame yawed by `leg_yaw`, so that a yaw turns the foot about its own centre.
 /// Leg direction v = (-sin p, sin r cos p, -cos r cos p); v' = Rz(-yaw) v;
 /// pitch' = asin(-v'x), roll' = atan2(v'y, -v'z). Writes pitch' and roll' [rad].
 inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_out,
                            double* pitch_out) {
-  const double vx = -std::sin(pitch);
-  const double vy = std::sin(roll) * std::cos(pitch);
-  const double vz = -std::cos(roll) * std::cos(pitch);
-  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  double sp, cp, sr, cr, sy, cy;
+  detail::sinCos(pitch, &sp, &cp);
+  detail::sinCos(roll, &sr, &cr);
+  detail::sinCos(yaw, &sy, &cy);
+  const double vx = -sp;
+  const double vy = sr * cp;
+  const double vz = -cr * cp;
   const double vpx = cy * vx + sy * vy;   // Rz(-yaw) v
   const double vpy = -sy * vx + cy * vy;
   *pitch_out = std::asin(std::clamp(-vpx, -1.0, 1.0));
-  *roll_out = std::atan2(vpy, -vz);
+  // atan2(y, x) = atan(y / x) for x > 0 (the foot below the hip), at about half the cost.
+  *roll_out = -vz > 0.0 ? std::atan(vpy / -vz) : std::atan2(vpy, -vz);
 }
 
 /// Leg Interface, eqs. (1)-(9) of the paper as restated by gait-equations.md.

@@ -31,10 +31,15 @@ inline LegParams haltPosition(const GaitConfig& c, double sigma) {
 }
 
 /// Leg lifting, eq. (10): sin(t)(C6 + C7 m) for t <= 0 (support, pushes), sin(t)(C8 + C9 m)
-/// otherwise (swing, lifts); m = max(|Vx|, |Vy|) [1].
-inline double legLift(const GaitConfig& c, double t, const Eigen::Vector3d& V) {
+/// otherwise (swing, lifts); m = max(|Vx|, |Vy|) [1]. `sin_t` = sin(t), given.
+inline double legLift(const GaitConfig& c, double t, double sin_t, const Eigen::Vector3d& V) {
   const double m = std::max(std::fabs(V.x()), std::fabs(V.y()));
-  return t <= 0.0 ? std::sin(t) * (c.C6 + c.C7 * m) : std::sin(t) * (c.C8 + c.C9 * m);
+  return t <= 0.0 ? sin_t * (c.C6 + c.C7 * m) : sin_t * (c.C8 + c.C9 * m);
+}
+
+/// Leg lifting, eq. (10), computing sin(t).
+inline double legLift(const GaitConfig& c, double t, const Eigen::Vector3d& V) {
+  return legLift(c, t, std::sin(t), V);
 }
 
 /// Leg swing pattern gamma, eq. (11) as printed: a cosine from +1 to -1 over [Ct0, Ct1), then
@@ -104,19 +109,24 @@ inline double leanRoll(const GaitConfig& c, const Eigen::Vector3d& V) {
   return V.z() * std::fabs(V.x()) * c.C20;
 }
 
-/// The final motion pattern of one leg (sum of the primitives, end of Sec. III-B):
-/// eta = halt + lift; leg roll = halt + hip swing + swing roll + lean roll;
-/// leg pitch = halt + swing pitch + lean pitch; leg yaw = swing yaw; foot angles = halt.
-inline LegParams motionPattern(const GaitConfig& c, double tau, const Eigen::Vector3d& V, Side side) {
-  const double sigma = legSign(side);
-  const double t = legPhase(tau, side);
-  const double gamma = swingGamma(c, t);
+/// The final motion pattern of one leg (sum of the primitives, end of Sec. III-B) from the
+/// phase terms, which the engine shares between the legs and arms: leg phase t, sin(t), gamma(t)
+/// of (11), the hip swing (17). eta = halt + lift; leg roll = halt + hip swing + swing roll +
+/// lean roll; leg pitch = halt + swing pitch + lean pitch; leg yaw = swing yaw; foot = halt.
+inline LegParams sumPrimitives(const GaitConfig& c, double t, double sin_t, double gamma, double hip,
+                               const Eigen::Vector3d& V, double sigma) {
   LegParams p = haltPosition(c, sigma);
-  p.eta += legLift(c, t, V);
-  p.leg_roll += hipSwing(c, tau) + legSwingRoll(c, gamma, V, sigma) + leanRoll(c, V);
+  p.eta += legLift(c, t, sin_t, V);
+  p.leg_roll += hip + legSwingRoll(c, gamma, V, sigma) + leanRoll(c, V);
   p.leg_pitch += legSwingPitch(c, gamma, V) + leanPitch(c, V);
   p.leg_yaw = legSwingYaw(c, gamma, V, sigma);
   return p;
+}
+
+/// The final motion pattern of one leg at motion phase tau, eqs. (10)-(19).
+inline LegParams motionPattern(const GaitConfig& c, double tau, const Eigen::Vector3d& V, Side side) {
+  const double t = legPhase(tau, side);
+  return sumPrimitives(c, t, std::sin(t), swingGamma(c, t), hipSwing(c, tau), V, legSign(side));
 }
 
 /// Arm halt position (beyond the paper): extension, sigma-mirrored roll (outward), pitch.
@@ -130,12 +140,17 @@ inline ArmParams armHaltPosition(const ArmConfig& a, double sigma) {
 
 /// Arm motion pattern (beyond the paper): the leg swing primitive gamma of eq. (11) at the arm's
 /// own side's leg phase, with the opposite sign, so each arm swings against its leg:
-/// pitch = halt - gamma Vx swing.
+/// pitch = halt - gamma Vx swing. `gamma` given.
+inline ArmParams armPattern(const ArmConfig& a, double gamma, const Eigen::Vector3d& V, double sigma) {
+  ArmParams p = armHaltPosition(a, sigma);
+  p.pitch -= gamma * V.x() * a.swing;
+  return p;
+}
+
+/// Arm motion pattern at motion phase tau.
 inline ArmParams armPattern(const ArmConfig& a, const GaitConfig& c, double tau,
                             const Eigen::Vector3d& V, Side side) {
-  ArmParams p = armHaltPosition(a, legSign(side));
-  p.pitch -= swingGamma(c, legPhase(tau, side)) * V.x() * a.swing;
-  return p;
+  return armPattern(a, swingGamma(c, legPhase(tau, side)), V, legSign(side));
 }
 
 }  // namespace omni_gait

@@ -189,3 +189,26 @@ TEST(LegInterface, AgreesWithReferenceOnRandomInputs) {
     for (int i = 0; i < LegJoints::kSize; ++i) ASSERT_NEAR(j[i], r[i], 1e-12) << trial << " " << kLegJointNames[i];
   }
 }
+
+TEST(LegInterface, PolynomialSinCosMatchesLibm) {
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = u(rng);
+    double s, c;
+    detail::sinCos(x, &s, &c);
+    worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
+  }
+  for (double x : {0.0, -0.0, 0.78539816339744831, -0.78539816339744831, 0.7853981633974484, std::nan("")}) {
+    double s, c;
+    detail::sinCos(x, &s, &c);
+    if (std::isnan(x)) {
+      EXPECT_TRUE(std::isnan(s) && std::isnan(c));
+    } else {
+      EXPECT_NEAR(s, std::sin(x), 4.5e-16);
+      EXPECT_NEAR(c, std::cos(x), 4.5e-16);
+    }
+  }
+  EXPECT_LT(worst, 4.5e-16);
+}
