@@ -2,7 +2,10 @@
 // Interface call. Run: bench_engine [--benchmark_repetitions=5 --benchmark_report_aggregates_only]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <random>
+#include <vector>
 
 #include "omni_gait/engine.h"
 
@@ -59,6 +62,37 @@ void BM_EngineTickPure(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_EngineTickPure);
+
+// Distribution of single ticks (random commands, start/stop, NaN): p50, p99 and the worst tick,
+// timed one by one with steady_clock (its own overhead, about 20 ns, is included).
+void BM_EngineTickDistribution(benchmark::State& state) {
+  omni_gait::EngineOptions opt;
+  opt.arms.swing = 0.2;
+  GaitEngine engine(omni_gait::GaitConfig{}, opt);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.2, 1.2);
+  std::vector<GaitInput> inputs(100000);
+  for (std::size_t i = 0; i < inputs.size(); ++i) {
+    inputs[i].walk = (i / 3000) % 4 != 3;
+    inputs[i].velocity = Eigen::Vector3d(u(rng), u(rng), u(rng));
+    if (i % 1000 == 0) inputs[i].velocity.x() = std::nan("");
+    if (i % 50 != 0 && i > 0) inputs[i].velocity = inputs[i - 1].velocity;  // commands held 0.5 s
+  }
+  std::vector<double> ns(inputs.size());
+  for (auto _ : state) {
+    for (std::size_t i = 0; i < inputs.size(); ++i) {
+      const auto t0 = std::chrono::steady_clock::now();
+      omni_gait::GaitOutput out = engine.step(0.01, inputs[i]);
+      benchmark::DoNotOptimize(out);
+      ns[i] = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - t0).count();
+    }
+  }
+  std::sort(ns.begin(), ns.end());
+  state.counters["p50_ns"] = ns[ns.size() / 2];
+  state.counters["p99_ns"] = ns[ns.size() * 99 / 100];
+  state.counters["max_ns"] = ns.back();
+}
+BENCHMARK(BM_EngineTickDistribution)->Iterations(3)->Unit(benchmark::kMillisecond);
 
 // Leg Interface alone, with a yaw (worst case).
 void BM_LegInterface(benchmark::State& state) {

@@ -112,12 +112,20 @@ inline const std::array<ParamInfo, kNumGaitParams>& gaitParams() {
   return table;
 }
 
-/// Looks a parameter up by name ("C8", "Ct0", "nominal_period"); nullptr when unknown.
-inline const ParamInfo* findGaitParam(const std::string& name) {
-  for (const ParamInfo& p : gaitParams()) {
+namespace detail {
+/// The entry of a parameter table with this name; nullptr when unknown.
+template <typename Table>
+auto findByName(const Table& table, const std::string& name) -> decltype(&table[0]) {
+  for (const auto& p : table) {
     if (name == p.name) return &p;
   }
   return nullptr;
+}
+}  // namespace detail
+
+/// Looks a parameter up by name ("C8", "Ct0", "nominal_period"); nullptr when unknown.
+inline const ParamInfo* findGaitParam(const std::string& name) {
+  return detail::findByName(gaitParams(), name);
 }
 
 /// Name and pointer of one arm parameter.
@@ -141,10 +149,7 @@ inline const std::array<ArmParamInfo, kNumArmParams>& armParams() {
 
 /// Looks an arm parameter up by name; nullptr when unknown.
 inline const ArmParamInfo* findArmParam(const std::string& name) {
-  for (const ArmParamInfo& p : armParams()) {
-    if (name == p.name) return &p;
-  }
-  return nullptr;
+  return detail::findByName(armParams(), name);
 }
 
 }  // namespace omni_gait
