@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
 # Installs what omni_gait needs from Debian 12 (apt; ROS 1 from Debian's own packages) when it is
 # missing, then builds the catkin workspace. Prints the workspace path on its last line.
-#   OMNI_GAIT_WS          workspace folder (default: <repo>/.ws, ignored by git)
+#   OMNI_GAIT_WS          workspace folder (default: ~/.cache/omni_gait/ws-<clone>, see common.sh)
 #   OMNI_GAIT_CMAKE_ARGS  extra CMake arguments, e.g. -DOMNI_GAIT_BUILD_SIM=OFF
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-ws=${OMNI_GAIT_WS:-$repo/.ws}
-# ROS tools must run on Debian's interpreter, not on a pyenv python3 earlier on PATH.
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+# shellcheck source=scripts/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+repo=$omni_gait_repo
+ws=$omni_gait_ws
 
 pkgs=(g++ cmake make pkg-config ros-core-dev libroscpp-dev catkin python3-rostest librostest-dev
   rosbash python3-roslaunch python3-rostopic python3-rosparam python3-rosnode python3-rosservice
@@ -23,8 +23,14 @@ done
 if [ ${#missing[@]} -gt 0 ]; then
   echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}" >&2
   sudo=""; [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  $sudo apt-get update -qq >&2
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+  aptlog=$(mktemp)
+  if ! { $sudo apt-get update -qq && DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq \
+      --no-install-recommends "${missing[@]}"; } >"$aptlog" 2>&1; then
+    tail -n 30 "$aptlog" >&2
+    echo "setup: apt-get failed (log: $aptlog)" >&2
+    exit 1
+  fi
+  echo "setup: installed (log: $aptlog)" >&2
 fi
 
 mkdir -p "$ws/src"

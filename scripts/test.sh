@@ -2,8 +2,9 @@
 # Installs and builds (scripts/setup.sh), runs every test of the package (gtest and rostest,
 # through catkin), and ends with the line "N passed, N failed". Exit status 0 only when all passed.
 set -euo pipefail
-repo=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-export PATH=/usr/bin:/bin:/usr/sbin:/sbin:$PATH
+# shellcheck source=scripts/common.sh
+source "$(dirname "${BASH_SOURCE[0]}")/common.sh"
+repo=$omni_gait_repo
 ws=$("$repo/scripts/setup.sh" | tail -n 1)
 cd "$ws"
 rm -rf "$ws/build/test_results"
