@@ -34,8 +34,9 @@ target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_D
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
 option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator" ON)
 option(OMNI_GAIT_BUILD_NODE "Build the gait node" ON)
-if(OMNI_GAIT_BUILD_SIM)
-  include(cmake/sim.cmake OPTIONAL)   # URDF + ODE simulator node
+if(OMNI_GAIT_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/sim.cmake)
+  include(cmake/sim.cmake)            # URDF + ODE simulator node
+  include(cmake/tools.cmake)          # walk_probe (simulator core + engine)
 endif()
 if(OMNI_GAIT_BUILD_NODE)
   include(cmake/node.cmake OPTIONAL)  # gait_node
