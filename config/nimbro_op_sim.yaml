@@ -7,5 +7,5 @@ C8: 0.12        # Constant Step Height (Table I 0.3): 0.3 x 0.44 m legs lifts th
 C9: 0.048       # Proportional Step Height (Table I 0.12): scaled with C8 (0.4 x C8, as in Table I)
 C10: 0.12       # Sagittal Swing Amplitude Fwd (Table I 0.17): shorter steps at the higher step rate below
 C11: 0.08       # Sagittal Swing Amplitude Bwd (Table I 0.12): 0.12 falls backward within 3 s
-C17: 0.04       # Lateral Hip Swing Amplitude (Table I 0.035): a little more sway; 0.05 falls stepping to the right, 0.035 falls stepping to the left
+C17: 0.04       # Lateral Hip Swing Amplitude (Table I 0.035): middle of the window that walks every direction here (0.035-0.045); 0.05 falls stepping right
 C25: 0.0754     # Constant Step Frequency (Table I 0.09): 1.2 strides/s at 100 Hz, the rate of the team's later public configurations
