@@ -326,7 +326,7 @@ class GaitEngine {
     // Phase terms shared by the legs and arms: the hip swing (17) is the same for both legs, and
     // sin of the left leg phase wrap(tau + pi) is -sin(tau).
     const double hip = hipSwing(c, tau);
-    const double sin_tau = std::sin(tau);
+    const double sin_tau = detail::sinPhase(tau);
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
       const double sigma = legSign(side);

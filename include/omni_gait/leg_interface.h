@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "omni_gait/detail/fast_trig.h"
+
 namespace omni_gait {
 
 /// Input of the Leg Interface, L(eta, theta_Leg, theta_Foot) of eq. (1).
@@ -45,27 +47,6 @@ struct LegGeometry {
   double shank = 0.22;  ///< knee axis to ankle pitch axis [m]
 };
 
-namespace detail {
-
-/// sin and cos of x [rad] for the Leg Interface's angles: Taylor polynomials of degree 17 and 16
-/// for |x| <= pi/4 (truncation error below 3e-18, results within a few ulp of libm, about a
-/// third of its cost), libm beyond. Real-time safe.
-inline void sinCos(double x, double* s, double* c) {
-  if (!(std::fabs(x) <= 0.78539816339744831)) {
-    *s = std::sin(x);
-    *c = std::cos(x);
-    return;
-  }
-  const double z = x * x;
-  *s = x + x * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
-       z * (-1.0 / 39916800 + z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000 +
-       z * (1.0 / 355687428096000))))))));
-  *c = 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 +
-       z * (-1.0 / 3628800 + z * (1.0 / 479001600 + z * (-1.0 / 87178291200 +
-       z * (1.0 / 20922789888000))))))));
-}
-
-}  // namespace detail
 
 /// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
 /// in the hip frame yawed by `leg_yaw`, so that a yaw turns the foot about its own centre.

@@ -12,6 +12,7 @@
 
 #include "omni_gait/arm_interface.h"
 #include "omni_gait/config.h"
+#include "omni_gait/detail/fast_trig.h"
 #include "omni_gait/leg_interface.h"
 #include "omni_gait/phase.h"
 
@@ -39,13 +40,13 @@ inline double legLift(const GaitConfig& c, double t, double sin_t, const Eigen::
 
 /// Leg lifting, eq. (10), computing sin(t).
 inline double legLift(const GaitConfig& c, double t, const Eigen::Vector3d& V) {
-  return legLift(c, t, std::sin(t), V);
+  return legLift(c, t, detail::sinPhase(t), V);
 }
 
 /// Leg swing pattern gamma, eq. (11) as printed: a cosine from +1 to -1 over [Ct0, Ct1), then
 /// linear back to +1 over the rest of the cycle [1]. t in [-pi, pi).
 inline double swingGamma(const GaitConfig& c, double t) {
-  if (c.Ct0 <= t && t < c.Ct1) return std::cos((t - c.Ct0) / (c.Ct1 - c.Ct0) * kPi);
+  if (c.Ct0 <= t && t < c.Ct1) return detail::cosHalfTurn((t - c.Ct0) / (c.Ct1 - c.Ct0) * kPi);
   const double span = kTwoPi - c.Ct1 + c.Ct0;
   if (c.Ct1 <= t) return 2.0 * (t - c.Ct1) / span - 1.0;     // Ct1 <= t < pi
   return 2.0 * (t + kTwoPi - c.Ct1) / span - 1.0;             // -pi <= t < Ct0
@@ -96,7 +97,7 @@ inline double hipSwing(const GaitConfig& c, double tau) {
   double tau_l = 0.0, tau_r = 0.0;
   hipSwingPhases(c, tau, &tau_l, &tau_r);
   const double delta = c.Ct0 - c.Ct1 + kTwoPi;
-  return c.C17 * (std::sin(tau_l * kPi / delta) - std::sin(tau_r * kPi / delta));
+  return c.C17 * (detail::sinPhase(tau_l * kPi / delta) - detail::sinPhase(tau_r * kPi / delta));
 }
 
 /// Sagittal lean, eq. (18) as printed: Vx C18 (Vx >= 0), Vx C19 (Vx < 0) [rad].
@@ -126,7 +127,7 @@ inline LegParams sumPrimitives(const GaitConfig& c, double t, double sin_t, doub
 /// The final motion pattern of one leg at motion phase tau, eqs. (10)-(19).
 inline LegParams motionPattern(const GaitConfig& c, double tau, const Eigen::Vector3d& V, Side side) {
   const double t = legPhase(tau, side);
-  return sumPrimitives(c, t, std::sin(t), swingGamma(c, t), hipSwing(c, tau), V, legSign(side));
+  return sumPrimitives(c, t, detail::sinPhase(t), swingGamma(c, t), hipSwing(c, tau), V, legSign(side));
 }
 
 /// Arm halt position (beyond the paper): extension, sigma-mirrored roll (outward), pitch.

@@ -190,7 +190,25 @@ TEST(LegInterface, AgreesWithReferenceOnRandomInputs) {
   }
 }
 
-TEST(LegInterface, PolynomialSinCosMatchesLibm) {
+TEST(FastTrig, PhaseSineAndHalfTurnCosineMatchLibm) {
+  std::mt19937 rng(19);
+  std::uniform_real_distribution<double> u(-M_PI, M_PI);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double x = u(rng);
+    worst = std::max(worst, std::fabs(detail::sinPhase(x) - std::sin(x)));
+    const double y = std::fabs(x);
+    worst = std::max(worst, std::fabs(detail::cosHalfTurn(y) - std::cos(y)));
+  }
+  EXPECT_LT(worst, 4.5e-16);
+  for (double x : {0.0, M_PI, -M_PI, M_PI / 2, -M_PI / 2, 1e-300, 3.5, -7.0}) {
+    EXPECT_NEAR(detail::sinPhase(x), std::sin(x), 4.5e-16) << x;
+  }
+  for (double x : {0.0, M_PI, M_PI / 2, -0.5, 4.0}) EXPECT_NEAR(detail::cosHalfTurn(x), std::cos(x), 4.5e-16) << x;
+  EXPECT_TRUE(std::isnan(detail::sinPhase(std::nan(""))));
+}
+
+TEST(FastTrig, PolynomialSinCosMatchesLibm) {
   std::mt19937 rng(17);
   std::uniform_real_distribution<double> u(-1.2, 1.2);
   double worst = 0;
