@@ -327,6 +327,7 @@ class GaitEngine {
     // sin of the left leg phase wrap(tau + pi) is -sin(tau).
     const double hip = hipSwing(c, tau);
     const double sin_tau = detail::sinPhase(tau);
+    LegParams params[2];
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
       const double sigma = legSign(side);
@@ -334,16 +335,17 @@ class GaitEngine {
       const double gamma = swingGamma(c, t);
       const LegParams halt = haltPosition(c, sigma);
       LegParams p = halt;
-      if (blend_ > 0.0) {
+      if (blend_ >= 1.0) {
+        p = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
+      } else if (blend_ > 0.0) {
         const LegParams full = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
         p.eta = halt.eta + blend_ * (full.eta - halt.eta);
         p.leg_roll = halt.leg_roll + blend_ * (full.leg_roll - halt.leg_roll);
         p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
         p.leg_yaw = halt.leg_yaw + blend_ * (full.leg_yaw - halt.leg_yaw);
-        if (blend_ >= 1.0) p = full;
       }
+      params[s] = p;
       out.leg_params[s] = p;
-      out.legs[s] = legInterface(p, options_.geometry);
 
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
       ArmParams a = arm_halt;
@@ -353,23 +355,28 @@ class GaitEngine {
       }
       out.arm_params[s] = a;
       out.arms[s] = armInterface(a, arm_fold_);
+    }
+    LegJoints legs[2];
+    legInterfaces(params, options_.geometry, legs);
+    out.legs[0] = legs[0];
+    out.legs[1] = legs[1];
 
-      if (!options_.pure) {
-        // Joint limits, then the continuity guarantee: no joint faster than in steady walking
-        // at full speed (joint_speed_bound.h); max_speed_ is the smaller of the two speeds.
-        for (int j = 0; j < LegJoints::kSize; ++j) {
-          const JointLimit& l = options_.limits.legs[s][j];
-          out.legs[s][j] = limitJoint(out.legs[s][j], l, previous_legs_[s][j], max_speed_.legs[s][j] * dt);
-          previous_legs_[s][j] = out.legs[s][j];
-        }
-        for (int j = 0; j < ArmJoints::kSize; ++j) {
-          const JointLimit& l = options_.limits.arms[s][j];
-          out.arms[s][j] = limitJoint(out.arms[s][j], l, previous_arms_[s][j], max_speed_.arms[s][j] * dt);
-          previous_arms_[s][j] = out.arms[s][j];
+    if (!options_.pure) {
+      // Joint limits, then the continuity guarantee: no joint faster than in steady walking at
+      // full speed (joint_speed_bound.h); max_speed_flat_ is the smaller of the two speeds.
+      double q[kJoints];
+      flatten(out, q);
+      for (int i = 0; i < kJoints; ++i) q[i] = std::min(std::max(q[i], lower_[i]), upper_[i]);
+      if (have_previous_) {
+        for (int i = 0; i < kJoints; ++i) {
+          const double step = max_speed_flat_[i] * dt;
+          q[i] = std::min(std::max(q[i], previous_[i] - step), previous_[i] + step);
         }
       }
+      for (int i = 0; i < kJoints; ++i) previous_[i] = q[i];
+      unflatten(q, &out);
+      have_previous_ = true;
     }
-    have_previous_ = true;
     out.tau = tau;
     out.V = V;
     out.blend = blend_;
@@ -382,19 +389,38 @@ class GaitEngine {
     return out;
   }
 
-  /// Position limits, then at most `step` from the previous target (none before the first tick).
-  double limitJoint(double target, const JointLimit& l, double previous, double step) const {
-    const double q = std::clamp(target, l.lower, l.upper);
-    return have_previous_ ? std::clamp(q, previous - step, previous + step) : q;
+  /// Joints in one flat order: right leg, left leg, right arm, left arm.
+  static constexpr int kJoints = 2 * LegJoints::kSize + 2 * ArmJoints::kSize;
+  static void flatten(const GaitOutput& o, double* q) {
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < LegJoints::kSize; ++j) q[s * LegJoints::kSize + j] = o.legs[s][j];
+      for (int j = 0; j < ArmJoints::kSize; ++j) q[12 + s * ArmJoints::kSize + j] = o.arms[s][j];
+    }
+  }
+  static void unflatten(const double* q, GaitOutput* o) {
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < LegJoints::kSize; ++j) o->legs[s][j] = q[s * LegJoints::kSize + j];
+      for (int j = 0; j < ArmJoints::kSize; ++j) o->arms[s][j] = q[12 + s * ArmJoints::kSize + j];
+    }
   }
 
-  /// Updates max_speed_ = min(joint speed limit, continuity bound in force).
+  /// Updates the flat limits: position bounds and min(joint speed limit, continuity bound).
   void updateMaxSpeed() {
     for (int s = 0; s < 2; ++s) {
-      for (int j = 0; j < LegJoints::kSize; ++j)
-        max_speed_.legs[s][j] = std::min(options_.limits.legs[s][j].velocity, speed_limit_.legs[s][j]);
-      for (int j = 0; j < ArmJoints::kSize; ++j)
-        max_speed_.arms[s][j] = std::min(options_.limits.arms[s][j].velocity, speed_limit_.arms[s][j]);
+      for (int j = 0; j < LegJoints::kSize; ++j) {
+        const JointLimit& l = options_.limits.legs[s][j];
+        const int i = s * LegJoints::kSize + j;
+        lower_[i] = l.lower;
+        upper_[i] = l.upper;
+        max_speed_flat_[i] = std::min(l.velocity, speed_limit_.legs[s][j]);
+      }
+      for (int j = 0; j < ArmJoints::kSize; ++j) {
+        const JointLimit& l = options_.limits.arms[s][j];
+        const int i = 12 + s * ArmJoints::kSize + j;
+        lower_[i] = l.lower;
+        upper_[i] = l.upper;
+        max_speed_flat_[i] = std::min(l.velocity, speed_limit_.arms[s][j]);
+      }
     }
   }
 
@@ -407,9 +433,9 @@ class GaitEngine {
   Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();
   MotionState state_ = MotionState::kHalted;
   double blend_ = 0.0;
-  JointSpeeds max_speed_{};    // [rad/s]
-  std::array<std::array<double, LegJoints::kSize>, 2> previous_legs_{};  // last leg targets [rad]
-  std::array<std::array<double, ArmJoints::kSize>, 2> previous_arms_{};  // last arm targets [rad]
+  // Flat per-joint limits (flatten() order): position bounds [rad], largest speed [rad/s].
+  double lower_[kJoints] = {}, upper_[kJoints] = {}, max_speed_flat_[kJoints] = {};
+  double previous_[kJoints] = {};  // last targets [rad]
   bool have_previous_ = false;
   double arm_fold_ = 0.0;      // armFold(options_.arms.halt_extension) [rad]
   Eigen::Vector3d raw_target_ = Eigen::Vector3d::Zero();      // last valid V~

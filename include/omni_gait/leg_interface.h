@@ -48,27 +48,48 @@ struct LegGeometry {
 };
 
 
-/// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
-/// in the hip frame yawed by `leg_yaw`, so that a yaw turns the foot about its own centre.
-/// Leg direction v = (-sin p, sin r cos p, -cos r cos p); v' = Rz(-yaw) v;
-/// pitch' = asin(-v'x), roll' = atan2(v'y, -v'z). Writes pitch' and roll' [rad].
-inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_out,
-                           double* pitch_out) {
+/// sin and cos of the leg angles pitch, roll and yaw.
+struct LegTrig {
   double sp, cp, sr, cr, sy, cy;
-  detail::sinCos(pitch, &sp, &cp);
-  detail::sinCos(roll, &sr, &cr);
-  detail::sinCos(yaw, &sy, &cy);
-  const double vx = -sp;
-  const double vy = sr * cp;
-  const double vz = -cr * cp;
-  const double vpx = cy * vx + sy * vy;   // Rz(-yaw) v
-  const double vpy = -sy * vx + cy * vy;
+};
+
+/// The sines and cosines of one leg's angles.
+inline LegTrig legTrig(const LegParams& in) {
+  LegTrig t;
+  detail::sinCos(in.leg_pitch, &t.sp, &t.cp);
+  detail::sinCos(in.leg_roll, &t.sr, &t.cr);
+  detail::sinCos(in.leg_yaw, &t.sy, &t.cy);
+  return t;
+}
+
+/// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
+/// in the hip frame yawed by the leg yaw, so that a yaw turns the foot about its own centre.
+/// Leg direction v = (-sin p, sin r cos p, -cos r cos p); v' = Rz(-yaw) v;
+/// pitch' = asin(-v'x), roll' = atan2(v'y, -v'z). From the angles' sines and cosines `t`;
+/// writes pitch' and roll' [rad].
+inline void yawedLegAngles(const LegTrig& t, double* roll_out, double* pitch_out) {
+  const double vx = -t.sp;
+  const double vy = t.sr * t.cp;
+  const double vz = -t.cr * t.cp;
+  const double vpx = t.cy * vx + t.sy * vy;   // Rz(-yaw) v
+  const double vpy = -t.sy * vx + t.cy * vy;
   *pitch_out = std::asin(std::clamp(-vpx, -1.0, 1.0));
   // atan2(y, x) = atan(y / x) for x > 0 (the foot below the hip), at about half the cost.
   *roll_out = -vz > 0.0 ? std::atan(vpy / -vz) : std::atan2(vpy, -vz);
 }
 
-/// Leg Interface, eqs. (1)-(9) of the paper as restated by gait-equations.md.
+/// Eq. (9) for leg angles roll, pitch, yaw [rad].
+inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_out,
+                           double* pitch_out) {
+  LegParams p;
+  p.leg_roll = roll;
+  p.leg_pitch = pitch;
+  p.leg_yaw = yaw;
+  yawedLegAngles(legTrig(p), roll_out, pitch_out);
+}
+
+/// Leg Interface, eqs. (1)-(9) of the paper as restated by gait-equations.md, with the sines
+/// and cosines of the leg angles given (`t` = legTrig(in)).
 ///
 /// Equal links (thigh == shank): lambda = acos(1 - eta) (2), with eta clamped to [0, 1];
 /// hip_yaw = yaw (3), hip_roll = roll' (4), hip_pitch = pitch' - lambda (5), knee = 2 lambda (6),
@@ -78,11 +99,12 @@ inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_o
 /// Unequal links a = thigh, b = shank (gait-equations.md): hip-to-ankle distance
 /// d = (a + b)(1 - eta), clamped to [|a - b|, a + b]; the thigh makes the angle alpha with the
 /// hip-ankle line and the shank the angle beta (law of cosines, evaluated as atan2 of the
-/// triangle's area for precision), so that the ankle stays on the leg axis: hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
+/// triangle's area for precision), so that the ankle stays on the leg axis:
+/// hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
 /// For a == b this is the branch above exactly (alpha = beta = lambda).
-inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegGeometry{}) {
+inline LegJoints legInterface(const LegParams& in, const LegTrig& t, const LegGeometry& geo) {
   double roll_p = 0.0, pitch_p = 0.0;
-  yawedLegAngles(in.leg_roll, in.leg_pitch, in.leg_yaw, &roll_p, &pitch_p);
+  yawedLegAngles(t, &roll_p, &pitch_p);
   const double eta = std::clamp(in.eta, 0.0, 1.0);
   double alpha, beta;  // thigh and shank angle from the hip-ankle line [rad]
   if (geo.thigh == geo.shank) {
@@ -109,6 +131,24 @@ inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegG
   j.ankle_pitch = in.foot_pitch - pitch_p - beta;      // (7)
   j.ankle_roll = in.foot_roll - roll_p;                // (8)
   return j;
+}
+
+/// Leg Interface of one leg, eqs. (1)-(9).
+inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegGeometry{}) {
+  return legInterface(in, legTrig(in), geo);
+}
+
+/// Leg Interface of both legs, eqs. (1)-(9): the same as two legInterface() calls, with the
+/// twelve sines and cosines of the leg angles evaluated together (vectorized).
+inline void legInterfaces(const LegParams (&in)[2], const LegGeometry& geo, LegJoints (&out)[2]) {
+  const double x[6] = {in[0].leg_pitch, in[0].leg_roll, in[0].leg_yaw,
+                       in[1].leg_pitch, in[1].leg_roll, in[1].leg_yaw};
+  double s[6], c[6];
+  detail::sinCosN<6>(x, s, c);
+  for (int k = 0; k < 2; ++k) {
+    const LegTrig t{s[3 * k], c[3 * k], s[3 * k + 1], c[3 * k + 1], s[3 * k + 2], c[3 * k + 2]};
+    out[k] = legInterface(in[k], t, geo);
+  }
 }
 
 }  // namespace omni_gait

@@ -52,5 +52,19 @@ inline void sinCos(double x, double* s, double* c) {
   *c = cosPolyQuarter(x);
 }
 
+/// sin and cos of N values at once (a loop the compiler vectorizes): the polynomials when every
+/// |x| <= pi/4, sinCos() one by one otherwise.
+template <int N>
+inline void sinCosN(const double* x, double* s, double* c) {
+  bool small = true;
+  for (int i = 0; i < N; ++i) small = small && std::fabs(x[i]) <= M_PI / 4;
+  if (!small) {
+    for (int i = 0; i < N; ++i) sinCos(x[i], &s[i], &c[i]);
+    return;
+  }
+  for (int i = 0; i < N; ++i) s[i] = sinPoly(x[i]);
+  for (int i = 0; i < N; ++i) c[i] = cosPolyQuarter(x[i]);
+}
+
 }  // namespace detail
 }  // namespace omni_gait
