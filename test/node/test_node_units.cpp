@@ -59,6 +59,23 @@ TEST(UrdfRobot, FindsJointsLimitsAndGeometry) {
   EXPECT_EQ(canonicalArmJoint(1, 2), "left_elbow");
 }
 
+// The project's robot (urdf/omni_gait.urdf, from the simulator issue): every joint found by its
+// canonical name, axes as the engine expects, equal legs.
+TEST(UrdfRobot, ProjectRobot) {
+  const std::string urdf = readFile("urdf/omni_gait.urdf");
+  if (urdf.empty()) GTEST_SKIP() << "urdf/omni_gait.urdf not present";
+  RobotModel r;
+  std::string error;
+  std::vector<std::string> notes;
+  ASSERT_TRUE(parseRobot(urdf, {}, &r, &error, &notes)) << error;
+  for (const std::string& n : notes) ADD_FAILURE() << n;
+  EXPECT_TRUE(r.has_arms);
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < LegJoints::kSize; ++j) EXPECT_EQ(r.legs[s][j].sign, 1.0) << r.legs[s][j].name;
+  EXPECT_GT(r.geometry.thigh, 0.05);
+  EXPECT_GT(r.geometry.shank, 0.05);
+}
+
 TEST(UrdfRobot, ArmsAreOptional) {
   RobotModel r;
   std::string error;

@@ -168,7 +168,7 @@ TEST(Model, BadUrdfIsRejectedWithOneLine) {
                                     "<joint name='j' type='prismatic'><parent link='a'/><child link='b'/>"
                                     "<limit lower='0' upper='1' effort='1' velocity='1'/></joint><link name='b'/></robot>",
                                     &m, &e));
-  EXPECT_NE(e.find("prismatic"), std::string::npos) << e;
+  EXPECT_NE(e.find("only revolute"), std::string::npos) << e;
 }
 
 TEST(Config, UnknownKeysAndBadValuesAreErrors) {

@@ -32,7 +32,13 @@ TEST(Standing, HaltPoseStandsTenSeconds) {
   holdHaltPose(s.get());
   const double h0 = s->state().base.translation().z();
   double lowest = h0;
+  const int left_sole = s->model().linkIndex("left_sole"), right_sole = s->model().linkIndex("right_sole");
+  Eigen::Vector3d l1 = Eigen::Vector3d::Zero(), r1 = Eigen::Vector3d::Zero();
   for (int i = 0; i < 10000; ++i) {
+    if (i == 1000) {
+      l1 = s->linkPose(left_sole).translation();
+      r1 = s->linkPose(right_sole).translation();
+    }
     ASSERT_EQ(s->step(), StepResult::kOk);
     ASSERT_FALSE(s->state().fallen) << "fell at t = " << s->state().time;
     lowest = std::min(lowest, s->state().base.translation().z());
@@ -44,6 +50,46 @@ TEST(Standing, HaltPoseStandsTenSeconds) {
   EXPECT_LT(st.base.translation().head<2>().norm(), 0.02) << "trunk drifted";
   EXPECT_LT(st.base_linear_velocity.norm(), 0.01) << "not at rest";
   EXPECT_GT(st.contacts, 0);
+  // At rest the IMU measures the specific force of gravity, +g along the (nearly upright) trunk z.
+  EXPECT_LT((st.imu_linear_acceleration - st.base.linear().transpose() * Eigen::Vector3d(0, 0, 9.81)).norm(), 0.2)
+      << st.imu_linear_acceleration.transpose();
+  // The feet do not creep once settled (static friction holds).
+  EXPECT_LT((s->linkPose(left_sole).translation() - l1).norm(), 1e-3);
+  EXPECT_LT((s->linkPose(right_sole).translation() - r1).norm(), 1e-3);
+  std::printf("standing: base moved %.4f m, left sole %.5f m, right sole %.5f m (1 s .. 10 s)\n",
+              st.base.translation().head<2>().norm(), (s->linkPose(left_sole).translation() - l1).norm(),
+              (s->linkPose(right_sole).translation() - r1).norm());
+}
+
+TEST(Standing, StiffPresetStandsToo) {
+  ServoConfig servo = projectServoConfig();
+  servo.preset = "stiff";
+  auto s = makeSim(projectSimConfig(), servo);
+  EXPECT_EQ(s->servo(s->jointIndex("left_knee")).params().compliance_slope, 4.0);
+  holdHaltPose(s.get());
+  run(s.get(), 3.0);
+  EXPECT_FALSE(s->state().fallen);
+  EXPECT_LT(s->state().base_linear_velocity.norm(), 0.01);
+}
+
+// A 2 cm board under the right foot: the robot starts on it, stands, and the board is solid.
+TEST(Standing, ObstaclesAreSolid) {
+  SimConfig cfg = projectSimConfig();
+  Obstacle board;
+  board.name = "board";
+  board.size = {{0.4, 0.2, 0.02}};
+  board.pose = {{0.0, -0.12, 0.01, 0, 0, 0}};
+  cfg.obstacles.push_back(board);
+  auto s = makeSim(cfg);
+  const double z0 = s->linkPose(s->model().linkIndex("right_sole")).translation().z();
+  EXPECT_GT(z0, 0.02) << "placed on the board, not into it";
+  EXPECT_LT(z0, 0.03);
+  holdHaltPose(s.get());
+  run(s.get(), 3.0);
+  const Eigen::Isometry3d rf = s->linkPose(s->model().linkIndex("right_sole"));
+  const Eigen::Isometry3d lf = s->linkPose(s->model().linkIndex("left_sole"));
+  EXPECT_NEAR(rf.translation().z() - lf.translation().z(), 0.02, 0.005) << "right foot on the board";
+  EXPECT_FALSE(s->state().fallen);
 }
 
 TEST(Standing, FallsWithTorqueOff) {

@@ -1,0 +1,46 @@
+# The simulator issue: URDF + ODE simulator core (no ROS), sim_node, tests and benchmark.
+add_library(omni_gait_sim STATIC
+  src/sim/sim_config.cpp
+  src/sim/urdf_world.cpp
+  src/sim/contacts.cpp
+  src/sim/simulator.cpp)
+target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
+  ${URDFDOM_INCLUDE_DIRS})
+target_link_libraries(omni_gait_sim PUBLIC ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES} yaml-cpp)
+target_link_directories(omni_gait_sim PUBLIC ${ODE_LIBRARY_DIRS} ${URDFDOM_LIBRARY_DIRS})
+
+add_executable(sim_node src/sim/sim_node.cpp)
+target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+target_link_libraries(sim_node omni_gait_sim ${catkin_LIBRARIES})
+target_compile_definitions(sim_node PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(sim_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+set_target_properties(sim_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
+install(TARGETS sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY rviz DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+
+# Headless benchmark: physics steps per second and real-time factor, standing and stepping.
+add_executable(bench_sim benchmark/bench_sim.cpp)
+target_link_libraries(bench_sim omni_gait_sim omni_gait_engine)
+target_compile_definitions(bench_sim PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(test_sim
+    test/sim/test_servo.cpp
+    test/sim/test_model.cpp
+    test/sim/test_standing.cpp
+    test/sim/test_realtime.cpp)
+  target_link_libraries(test_sim omni_gait_sim omni_gait_engine gtest_main)
+  target_compile_definitions(test_sim PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(test_sim_node test/sim/sim_node.test test/sim/test_sim_node.cpp)
+  add_rostest(test/sim/sim_lockstep.test DEPENDENCIES test_sim_node)
+  if(OMNI_GAIT_BUILD_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/node.cmake)
+    add_rostest(test/sim/sim_gait_lockstep.test DEPENDENCIES test_sim_node)  # needs gait_node
+  endif()
+  target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
+  target_link_libraries(test_sim_node ${catkin_LIBRARIES})
+  add_dependencies(test_sim_node sim_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
+  target_compile_definitions(test_sim_node PRIVATE SIM_NODE_BIN="$<TARGET_FILE:sim_node>"
+    OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

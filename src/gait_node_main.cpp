@@ -1,0 +1,51 @@
+// gait_node: cmd_vel in, joint targets out, C1-C27 tuned live through rosparam.
+//   rosrun omni_gait gait_node        (or roslaunch omni_gait gait.launch [urdf:=FILE] [config:=FILE])
+//
+// Subscribes  cmd_vel (geometry_msgs/Twist)      linear.x, linear.y [m/s], angular.z [rad/s]
+// Publishes   joint_targets (sensor_msgs/JointState)  names + positions [rad], stamped with the tick
+//             ~state (omni_gait/GaitState)        tau, V, support leg, motion state, rejected inputs
+//             ~odom (nav_msgs/Odometry)           open loop: V * max_velocity integrated in the plane
+// Service     ~walk_in_place (std_srvs/SetBool)   true: step in place while the command is zero
+// Reads       robot_description (URDF): leg joints [right_|left_] hip_yaw, hip_roll, hip_pitch,
+//             knee, ankle_pitch, ankle_roll; optional arm joints shoulder_pitch, shoulder_roll, elbow
+// Parameters  ~C1 ... ~C27, ~Ct0, ~Ct1, ~nominal_period    live (5 Hz poll, slewed by the engine)
+//             ~max_velocity/{x,y,phi} (0.3 m/s, 0.1 m/s, 0.8 rad/s: gait velocity 1), live
+//             ~cmd_timeout (0.5 s of ROS time), ~max_command_ratio (100: beyond 100 x max_velocity
+//             a command is absurd), live
+//             ~rate (100 Hz), ~arm_halt_pitch, ~arm_halt_roll, ~arm_halt_extension, ~arm_swing,
+//             ~joint_names/<joint>: <URDF name>, ~odom_frame (odom), ~base_frame (base_link),
+//             ~realtime_priority (0 = off; else SCHED_FIFO for the control thread), at start only
+// Bad start-up input (robot_description, URDF, parameters): one FATAL line, exit status 1.
+#include <pthread.h>
+#include <ros/ros.h>
+#include <sched.h>
+
+#include <cstring>
+
+#include "gait_node.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "gait_node");
+  // ~realtime_priority > 0: every thread that roscpp and the node start from here on (network
+  // polling, the cmd_vel spinner) runs SCHED_FIFO one below the control thread, so none of them
+  // holds a roscpp lock the control thread waits for while preempted (priority inversion).
+  // The parameter thread drops back to SCHED_OTHER. Read before the first NodeHandle starts ROS.
+  int priority = 0;
+  if (ros::param::get("~realtime_priority", priority) && priority > 1 && priority <= 99) {
+    sched_param sp{};
+    sp.sched_priority = priority - 1;
+    const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
+    if (rc != 0) ROS_WARN("gait_node: cannot use SCHED_FIFO priority %d: %s", priority - 1, std::strerror(rc));
+  }
+  ros::NodeHandle nh;
+  ros::NodeHandle pnh("~");
+  omni_gait::node::GaitNode node(nh, pnh);
+  std::string error;
+  if (!node.init(&error)) {
+    ROS_FATAL("gait_node: %s", error.c_str());
+    ros::shutdown();
+    return 1;
+  }
+  node.run();
+  return 0;
+}

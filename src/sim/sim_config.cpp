@@ -1,0 +1,215 @@
+#include "sim_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+
+namespace omni_gait_sim {
+namespace {
+
+struct SimKey {
+  const char* name;
+  double SimConfig::*member;
+};
+const SimKey kSimKeys[] = {
+    {"physics_dt", &SimConfig::physics_dt}, {"gravity", &SimConfig::gravity},
+    {"iterations", &SimConfig::iterations}, {"sor", &SimConfig::sor},
+    {"erp", &SimConfig::erp}, {"cfm", &SimConfig::cfm},
+    {"stop_erp", &SimConfig::stop_erp}, {"stop_cfm", &SimConfig::stop_cfm},
+    {"mu", &SimConfig::mu}, {"contact_erp", &SimConfig::contact_erp},
+    {"contact_cfm", &SimConfig::contact_cfm}, {"bounce", &SimConfig::bounce},
+    {"max_contacts", &SimConfig::max_contacts}, {"anchor_erp", &SimConfig::anchor_erp}, {"surface_layer", &SimConfig::surface_layer},
+    {"max_correcting_vel", &SimConfig::max_correcting_vel}, {"start_x", &SimConfig::start_x},
+    {"start_y", &SimConfig::start_y}, {"start_yaw", &SimConfig::start_yaw},
+    {"start_clearance", &SimConfig::start_clearance}, {"seed", &SimConfig::seed},
+    {"fall_tilt", &SimConfig::fall_tilt}, {"fall_height_ratio", &SimConfig::fall_height_ratio},
+    {"imu_filter", &SimConfig::imu_filter},
+};
+
+struct ServoKey {
+  const char* name;
+  double ServoParams::*member;
+};
+const ServoKey kServoKeys[] = {
+    {"stall_torque", &ServoParams::stall_torque}, {"no_load_speed", &ServoParams::no_load_speed},
+    {"torque_limit", &ServoParams::torque_limit},
+    {"compliance_margin", &ServoParams::compliance_margin},
+    {"compliance_slope", &ServoParams::compliance_slope}, {"punch", &ServoParams::punch},
+    {"viscous_friction", &ServoParams::viscous_friction},
+    {"coulomb_friction", &ServoParams::coulomb_friction}, {"armature", &ServoParams::armature},
+    {"latency", &ServoParams::latency}, {"resolution", &ServoParams::resolution},
+};
+
+bool isLegJoint(const std::string& j) {
+  for (const char* n : {"hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"}) {
+    const std::string s(n);
+    if (j.size() >= s.size() && j.compare(j.size() - s.size(), s.size(), s) == 0) return true;
+  }
+  return false;
+}
+
+bool readScalarMap(const YAML::Node& n, const std::string& where,
+                   std::map<std::string, double>* out, std::string* error) {
+  if (!n.IsMap()) {
+    *error = where + ": expected a map";
+    return false;
+  }
+  for (const auto& kv : n) {
+    const std::string k = kv.first.as<std::string>();
+    if (k == "torque_enabled") {
+      (*out)[k] = kv.second.as<bool>() ? 1.0 : 0.0;
+      continue;
+    }
+    ServoParams probe;
+    if (!setServoScalar(&probe, k, 0.0)) {
+      *error = where + ": unknown servo parameter '" + k + "'";
+      return false;
+    }
+    (*out)[k] = kv.second.as<double>();
+  }
+  return true;
+}
+
+}  // namespace
+
+const std::vector<std::string>& simScalarKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& s : kSimKeys) k.push_back(s.name);
+    return k;
+  }();
+  return keys;
+}
+
+const std::vector<std::string>& servoScalarKeys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> k;
+    for (const auto& s : kServoKeys) k.push_back(s.name);
+    return k;
+  }();
+  return keys;
+}
+
+bool setSimScalar(SimConfig* c, const std::string& key, double v) {
+  for (const auto& s : kSimKeys) {
+    if (key == s.name) {
+      c->*s.member = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool setServoScalar(ServoParams* p, const std::string& key, double v) {
+  if (key == "torque_enabled") {
+    p->torque_enabled = v != 0.0;
+    return true;
+  }
+  for (const auto& s : kServoKeys) {
+    if (key == s.name) {
+      p->*s.member = v;
+      return true;
+    }
+  }
+  return false;
+}
+
+bool ServoConfig::paramsFor(const std::string& joint, ServoParams* out, std::string* error) const {
+  ServoParams p = defaults;
+  if (!preset.empty() && isLegJoint(joint)) {
+    auto it = presets.find(preset);
+    if (it == presets.end()) {
+      *error = "unknown servo preset '" + preset + "'";
+      return false;
+    }
+    for (const auto& kv : it->second) setServoScalar(&p, kv.first, kv.second);
+  }
+  auto jt = joints.find(joint);
+  if (jt != joints.end()) {
+    for (const auto& kv : jt->second) setServoScalar(&p, kv.first, kv.second);
+  }
+  *out = p;
+  return true;
+}
+
+bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    SimConfig c = *out;
+    if (root.IsNull()) return true;
+    if (!root.IsMap()) {
+      *error = path + ": expected a map";
+      return false;
+    }
+    for (const auto& kv : root) {
+      const std::string k = kv.first.as<std::string>();
+      if (k == "solver") {
+        c.solver = kv.second.as<std::string>();
+      } else if (k == "start_positions") {
+        for (const auto& j : kv.second) c.start_positions[j.first.as<std::string>()] = j.second.as<double>();
+      } else if (k == "obstacles") {
+        c.obstacles.clear();
+        for (const auto& o : kv.second) {
+          Obstacle ob;
+          ob.name = o["name"] ? o["name"].as<std::string>() : "obstacle";
+          const auto size = o["size"].as<std::vector<double>>();
+          const auto pose = o["pose"].as<std::vector<double>>();
+          if (size.size() != 3 || pose.size() != 6) {
+            *error = path + ": obstacle '" + ob.name + "' needs size [x, y, z] and pose [x, y, z, roll, pitch, yaw]";
+            return false;
+          }
+          for (int i = 0; i < 3; ++i) ob.size[i] = size[i];
+          for (int i = 0; i < 6; ++i) ob.pose[i] = pose[i];
+          c.obstacles.push_back(ob);
+        }
+      } else if (!setSimScalar(&c, k, kv.second.as<double>())) {
+        *error = path + ": unknown key '" + k + "'";
+        return false;
+      }
+    }
+    *out = c;
+    return true;
+  } catch (const std::exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+}
+
+bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* error) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    ServoConfig c;
+    if (root["default"]) {
+      std::map<std::string, double> m;
+      if (!readScalarMap(root["default"], path + ": default", &m, error)) return false;
+      for (const auto& kv : m) setServoScalar(&c.defaults, kv.first, kv.second);
+    }
+    if (root["presets"]) {
+      for (const auto& p : root["presets"]) {
+        const std::string name = p.first.as<std::string>();
+        if (!readScalarMap(p.second, path + ": presets/" + name, &c.presets[name], error)) return false;
+      }
+    }
+    if (root["joints"]) {
+      for (const auto& j : root["joints"]) {
+        const std::string name = j.first.as<std::string>();
+        if (!readScalarMap(j.second, path + ": joints/" + name, &c.joints[name], error)) return false;
+      }
+    }
+    if (root["preset"]) c.preset = root["preset"].as<std::string>();
+    for (const auto& kv : root) {
+      const std::string k = kv.first.as<std::string>();
+      if (k != "default" && k != "presets" && k != "joints" && k != "preset") {
+        *error = path + ": unknown key '" + k + "'";
+        return false;
+      }
+    }
+    *out = c;
+    return true;
+  } catch (const std::exception& e) {
+    *error = path + ": " + e.what();
+    return false;
+  }
+}
+
+}  // namespace omni_gait_sim

@@ -1,0 +1,355 @@
+// sim_node: the ROS face of the simulator core (simulator.h). It owns time: it publishes /clock,
+// so every other node runs with use_sim_time. One thread: ROS callbacks run between control
+// periods, never during physics, so a lock-stepped run is deterministic.
+//
+// Every control period (~control_period, default 0.01 s) of physics it publishes /clock,
+// joint_states, imu, ~ground_truth, tf world -> base_link and (on change, latched) ~fallen.
+// ~lockstep: it then waits (~lockstep_timeout wall seconds, then warns and goes on) for a
+// joint_targets message stamped at or after the time just published (an unstamped message counts
+// as stamped now). At start it waits for a joint_targets publisher and then runs the first period
+// (0 -> control_period) unasked. Otherwise it paces itself to ~real_time_factor (1 = real time,
+// 0 = as fast as possible).
+#include <geometry_msgs/TransformStamped.h>
+#include <nav_msgs/Odometry.h>
+#include <omni_gait/Push.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <rosgraph_msgs/Clock.h>
+#include <sensor_msgs/Imu.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/Bool.h>
+#include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <cmath>
+#include <memory>
+#include <set>
+#include <string>
+#include <unordered_map>
+
+#include "simulator.h"
+
+namespace omni_gait_sim {
+namespace {
+
+class SimNode {
+ public:
+  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<Simulator> sim)
+      : nh_(nh), pnh_(pnh), sim_(std::move(sim)) {
+    pnh_.param("real_time_factor", rtf_, 1.0);
+    pnh_.param("lockstep", lockstep_, false);
+    pnh_.param("lockstep_timeout", lockstep_timeout_, 1.0);
+    pnh_.param("lockstep_start_timeout", lockstep_start_timeout_, 30.0);
+    pnh_.param("control_period", control_period_, 0.01);
+    pnh_.param("publish_tf", publish_tf_, true);
+    if (!(rtf_ >= 0.0) || !std::isfinite(rtf_)) rtf_ = 1.0;
+    steps_per_period_ = std::max(1, static_cast<int>(std::lround(control_period_ / sim_->dt())));
+    for (int j = 0; j < sim_->numJoints(); ++j) index_[sim_->jointName(j)] = j;
+
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+    joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
+    imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
+    odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("ground_truth", 10);
+    fallen_pub_ = pnh_.advertise<std_msgs::Bool>("fallen", 1, true);
+    target_sub_ = nh_.subscribe("joint_targets", 10, &SimNode::onTargets, this,
+                                ros::TransportHints().tcpNoDelay());
+    push_srv_ = pnh_.advertiseService("push", &SimNode::onPush, this);
+    reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
+    torque_srv_ = pnh_.advertiseService("torque", &SimNode::onTorque, this);
+
+    joints_.name.resize(sim_->numJoints());
+    for (int j = 0; j < sim_->numJoints(); ++j) joints_.name[j] = sim_->jointName(j);
+    joints_.position.resize(sim_->numJoints());
+    joints_.velocity.resize(sim_->numJoints());
+    joints_.effort.resize(sim_->numJoints());
+    imu_.header.frame_id = "base_link";
+    odom_.header.frame_id = "world";
+    odom_.child_frame_id = "base_link";
+    tf_.header.frame_id = "world";
+    tf_.child_frame_id = "base_link";
+    ROS_INFO("sim_node: %d joints, %zu bodies, %.1f kg, dt %.4f s, control period %.4f s, %s",
+             sim_->numJoints(), sim_->model().bodies.size(), sim_->model().totalMass(), sim_->dt(),
+             steps_per_period_ * sim_->dt(),
+             lockstep_ ? "lock-step" : (rtf_ > 0 ? "real-time factor " + std::to_string(rtf_) : std::string("as fast as possible")).c_str());
+  }
+
+  void run() {
+    publishState();
+    if (lockstep_) waitForTargetPublisher();
+    ros::WallTime wall0 = ros::WallTime::now();
+    double sim0 = sim_->state().time;
+    bool first = true;
+    while (ros::ok()) {
+      if (lockstep_ && !first) waitForTargets();
+      else ros::getGlobalCallbackQueue()->callAvailable();
+      first = false;
+      if (!ros::ok()) break;
+      bool blew_up = false;
+      for (int i = 0; i < steps_per_period_; ++i) blew_up |= sim_->step() == StepResult::kBlowUp;
+      if (blew_up) {
+        ROS_ERROR("sim_node: physics blow-up (non-finite state) at t = %.3f s; robot reset to its start pose (%lu so far)",
+                  sim_->state().time, static_cast<unsigned long>(sim_->state().blowups));
+      }
+      publishState();
+      if (!lockstep_ && rtf_ > 0.0) {
+        const double ahead = (sim_->state().time - sim0) / rtf_ - (ros::WallTime::now() - wall0).toSec();
+        if (ahead > 0.0) ros::WallDuration(ahead).sleep();
+        else if (ahead < -0.5) {  // far behind: do not try to catch up in a burst
+          wall0 = ros::WallTime::now();
+          sim0 = sim_->state().time;
+        }
+      }
+    }
+  }
+
+ private:
+  /// Lock-step start: waits (~lockstep_start_timeout wall seconds) until a node publishes
+  /// joint_targets, repeating /clock = 0 for late subscribers. The first control period then runs
+  /// on the start pose's targets: ROS takes time 0 as "no time yet", so the first tick a gait node
+  /// answers is the first after 0.
+  void waitForTargetPublisher() {
+    const ros::WallTime start = ros::WallTime::now();
+    ros::WallTime last_clock = start;
+    while (ros::ok() && target_sub_.getNumPublishers() == 0 &&
+           (ros::WallTime::now() - start).toSec() < lockstep_start_timeout_) {
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+      if ((ros::WallTime::now() - last_clock).toSec() > 0.1) {
+        clock_pub_.publish(clock_);
+        last_clock = ros::WallTime::now();
+      }
+    }
+    if (target_sub_.getNumPublishers() == 0)
+      ROS_WARN("sim_node: lock-step: nobody publishes joint_targets after %.1f s; starting anyway", lockstep_start_timeout_);
+    ros::WallDuration(0.05).sleep();  // let the publisher's side of the connection settle
+    ros::getGlobalCallbackQueue()->callAvailable();
+  }
+
+  void waitForTargets() {
+    const ros::Time now = clock_.clock;
+    const ros::WallTime start = ros::WallTime::now();
+    ros::WallTime last_clock = start;
+    ros::getGlobalCallbackQueue()->callAvailable();
+    while (ros::ok() && last_target_stamp_ < now) {
+      if ((ros::WallTime::now() - start).toSec() > lockstep_timeout_) {
+        ++lockstep_timeouts_;
+        ROS_WARN_THROTTLE(5.0, "sim_node: lock-step: no joint_targets stamped >= %.3f s within %.2f s wall; "
+                          "simulating on (%lu timeouts so far)", now.toSec(), lockstep_timeout_,
+                          static_cast<unsigned long>(lockstep_timeouts_));
+        break;
+      }
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+      if ((ros::WallTime::now() - last_clock).toSec() > 0.1) {  // for subscribers that missed it
+        clock_pub_.publish(clock_);
+        last_clock = ros::WallTime::now();
+      }
+    }
+  }
+
+  void onTargets(const sensor_msgs::JointState::ConstPtr& msg) {
+    if (msg->name.size() != msg->position.size()) {
+      ++rejected_;
+      ROS_WARN_THROTTLE(1.0, "sim_node: joint_targets with %zu names but %zu positions ignored",
+                        msg->name.size(), msg->position.size());
+      return;
+    }
+    for (size_t i = 0; i < msg->name.size(); ++i) {
+      auto it = index_.find(msg->name[i]);
+      if (it == index_.end()) {
+        if (warned_names_.insert(msg->name[i]).second)
+          ROS_WARN("sim_node: joint_targets: unknown joint '%s' ignored (warned once)", msg->name[i].c_str());
+        continue;
+      }
+      const double q = msg->position[i];
+      if (!std::isfinite(q)) {
+        ++non_finite_;
+        ROS_WARN_THROTTLE(1.0, "sim_node: joint_targets: non-finite target for %s ignored, last target kept "
+                          "(%lu non-finite targets so far)", msg->name[i].c_str(),
+                          static_cast<unsigned long>(non_finite_));
+        continue;
+      }
+      sim_->setTarget(it->second, q);
+    }
+    const ros::Time stamp = msg->header.stamp.isZero() ? clock_.clock : msg->header.stamp;
+    if (stamp > last_target_stamp_) last_target_stamp_ = stamp;
+  }
+
+  bool onPush(omni_gait::Push::Request& req, omni_gait::Push::Response& res) {
+    std::string error;
+    res.success = sim_->push(req.link, Eigen::Vector3d(req.impulse.x, req.impulse.y, req.impulse.z), req.duration, &error);
+    res.message = res.success ? "push applied from t = " + std::to_string(sim_->state().time) + " s" : error;
+    if (!res.success) ROS_WARN("sim_node: push refused: %s", error.c_str());
+    return true;
+  }
+
+  bool onReset(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+    sim_->reset();
+    res.success = true;
+    res.message = "robot reset to its start pose at t = " + std::to_string(sim_->state().time) + " s";
+    return true;
+  }
+
+  bool onTorque(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
+    sim_->setTorqueEnabled(req.data);
+    res.success = true;
+    res.message = req.data ? "servo torque on" : "servo torque off";
+    return true;
+  }
+
+  void publishState() {
+    const SimState& s = sim_->state();
+    const ros::Time t(s.time);
+    clock_.clock = t;
+    clock_pub_.publish(clock_);
+    joints_.header.stamp = t;
+    joints_.position = s.position;
+    joints_.velocity = s.velocity;
+    joints_.effort = s.effort;
+    joint_pub_.publish(joints_);
+
+    const Eigen::Quaterniond q(s.base.linear());
+    const Eigen::Matrix3d Rt = s.base.linear().transpose();
+    imu_.header.stamp = t;
+    imu_.orientation.w = q.w();
+    imu_.orientation.x = q.x();
+    imu_.orientation.y = q.y();
+    imu_.orientation.z = q.z();
+    const Eigen::Vector3d w = Rt * s.base_angular_velocity;
+    imu_.angular_velocity.x = w.x();
+    imu_.angular_velocity.y = w.y();
+    imu_.angular_velocity.z = w.z();
+    imu_.linear_acceleration.x = s.imu_linear_acceleration.x();
+    imu_.linear_acceleration.y = s.imu_linear_acceleration.y();
+    imu_.linear_acceleration.z = s.imu_linear_acceleration.z();
+    imu_pub_.publish(imu_);
+
+    odom_.header.stamp = t;
+    const Eigen::Vector3d p = s.base.translation();
+    odom_.pose.pose.position.x = p.x();
+    odom_.pose.pose.position.y = p.y();
+    odom_.pose.pose.position.z = p.z();
+    odom_.pose.pose.orientation = imu_.orientation;
+    const Eigen::Vector3d v = Rt * s.base_linear_velocity;  // twist in the child frame (base_link)
+    odom_.twist.twist.linear.x = v.x();
+    odom_.twist.twist.linear.y = v.y();
+    odom_.twist.twist.linear.z = v.z();
+    odom_.twist.twist.angular = imu_.angular_velocity;
+    odom_pub_.publish(odom_);
+
+    if (publish_tf_) {
+      tf_.header.stamp = t;
+      tf_.transform.translation.x = p.x();
+      tf_.transform.translation.y = p.y();
+      tf_.transform.translation.z = p.z();
+      tf_.transform.rotation = imu_.orientation;
+      tf_broadcaster_.sendTransform(tf_);
+    }
+    if (!fallen_published_ || s.fallen != fallen_) {
+      fallen_ = s.fallen;
+      fallen_published_ = true;
+      std_msgs::Bool b;
+      b.data = fallen_;
+      fallen_pub_.publish(b);
+      if (fallen_) ROS_WARN("sim_node: the robot has fallen (t = %.3f s)", s.time);
+    }
+  }
+
+  ros::NodeHandle nh_, pnh_;
+  std::unique_ptr<Simulator> sim_;
+  double rtf_ = 1.0, lockstep_timeout_ = 1.0, lockstep_start_timeout_ = 30.0, control_period_ = 0.01;
+  bool lockstep_ = false, publish_tf_ = true;
+  int steps_per_period_ = 10;
+  std::unordered_map<std::string, int> index_;
+  std::set<std::string> warned_names_;
+  std::uint64_t non_finite_ = 0, rejected_ = 0, lockstep_timeouts_ = 0;
+  ros::Time last_target_stamp_;
+  bool fallen_ = false, fallen_published_ = false;
+
+  ros::Publisher clock_pub_, joint_pub_, imu_pub_, odom_pub_, fallen_pub_;
+  ros::Subscriber target_sub_;
+  ros::ServiceServer push_srv_, reset_srv_, torque_srv_;
+  tf2_ros::TransformBroadcaster tf_broadcaster_;
+  rosgraph_msgs::Clock clock_;
+  sensor_msgs::JointState joints_;
+  sensor_msgs::Imu imu_;
+  nav_msgs::Odometry odom_;
+  geometry_msgs::TransformStamped tf_;
+};
+
+/// Reads ~obstacles (a list of {name, size: [x y z], pose: [x y z roll pitch yaw]}).
+bool readObstacles(const XmlRpc::XmlRpcValue& v, std::vector<Obstacle>* out, std::string* error) {
+  out->clear();
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeArray) {
+    *error = "~obstacles must be a list";
+    return false;
+  }
+  auto num = [](const XmlRpc::XmlRpcValue& x, double* d) {
+    if (x.getType() == XmlRpc::XmlRpcValue::TypeDouble) *d = static_cast<double>(x);
+    else if (x.getType() == XmlRpc::XmlRpcValue::TypeInt) *d = static_cast<int>(x);
+    else return false;
+    return true;
+  };
+  for (int i = 0; i < v.size(); ++i) {
+    XmlRpc::XmlRpcValue o = v[i];
+    Obstacle ob;
+    ob.name = "obstacle_" + std::to_string(i);
+    if (o.getType() != XmlRpc::XmlRpcValue::TypeStruct || !o.hasMember("size") || !o.hasMember("pose") ||
+        o["size"].size() != 3 || o["pose"].size() != 6) {
+      *error = "~obstacles[" + std::to_string(i) + "] needs size [x, y, z] and pose [x, y, z, roll, pitch, yaw]";
+      return false;
+    }
+    if (o.hasMember("name")) ob.name = static_cast<std::string>(o["name"]);
+    for (int k = 0; k < 3; ++k)
+      if (!num(o["size"][k], &ob.size[k])) *error = "~obstacles: size must be numbers";
+    for (int k = 0; k < 6; ++k)
+      if (!num(o["pose"][k], &ob.pose[k])) *error = "~obstacles: pose must be numbers";
+    if (!error->empty()) return false;
+    out->push_back(ob);
+  }
+  return true;
+}
+
+}  // namespace
+}  // namespace omni_gait_sim
+
+int main(int argc, char** argv) {
+  using namespace omni_gait_sim;
+  ros::init(argc, argv, "sim_node");
+  ros::NodeHandle nh, pnh("~");
+  std::string urdf;
+  if (!nh.getParam("robot_description", urdf) || urdf.empty()) {
+    ROS_FATAL("sim_node: no robot_description parameter (%s): load the URDF first, e.g. roslaunch omni_gait sim.launch",
+              nh.resolveName("robot_description").c_str());
+    return 1;
+  }
+  const std::string share = OMNI_GAIT_SOURCE_DIR;
+  std::string sim_path, servo_path, error;
+  pnh.param<std::string>("sim_config", sim_path, share + "/config/sim.yaml");
+  pnh.param<std::string>("servo_config", servo_path, share + "/config/servo.yaml");
+  SimConfig sim;
+  ServoConfig servo;
+  if (!loadSimConfig(sim_path, &sim, &error) || !loadServoConfig(servo_path, &servo, &error)) {
+    ROS_FATAL("sim_node: %s", error.c_str());
+    return 1;
+  }
+  // Private parameters override the files' scalars: ~physics_dt, ~iterations, ~mu, ...
+  for (const std::string& k : simScalarKeys()) {
+    double v;
+    if (pnh.getParam(k, v)) setSimScalar(&sim, k, v);
+  }
+  pnh.param<std::string>("solver", sim.solver, sim.solver);
+  pnh.param<std::string>("servo_preset", servo.preset, servo.preset);
+  XmlRpc::XmlRpcValue obstacles;
+  if (pnh.getParam("obstacles", obstacles) && !readObstacles(obstacles, &sim.obstacles, &error)) {
+    ROS_FATAL("sim_node: %s", error.c_str());
+    return 1;
+  }
+  std::unique_ptr<Simulator> s = Simulator::create(urdf, sim, servo, &error);
+  if (!s) {
+    ROS_FATAL("sim_node: invalid robot_description or configuration: %s", error.c_str());
+    return 1;
+  }
+  SimNode node(nh, pnh, std::move(s));
+  node.run();
+  return 0;
+}

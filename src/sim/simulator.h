@@ -1,0 +1,127 @@
+// The simulator core, no ROS: a URDF robot with Dynamixel-style servos in an ODE world, one
+// physics step per step(), pushes, reset and the measured state. The node (sim_node.cpp), the
+// tests and the benchmark all drive this class.
+//
+// Physical honesty: the servos only apply the torques of servo.h through dJointAddHingeTorque
+// (plus gear friction); pushes are the only external forces besides gravity and contacts; nothing
+// is fed back to the commands. Deterministic: ODE's random seed is fixed at every build, the
+// collision space is a dSimpleSpace, one thread, no wall-clock input.
+#pragma once
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "contacts.h"
+#include "servo.h"
+#include "sim_config.h"
+#include "urdf_world.h"
+
+namespace omni_gait_sim {
+
+/// What the robot's sensors and the ground truth say after the last step.
+struct SimState {
+  double time = 0.0;                 ///< simulated time since creation [s] (continues over resets)
+  std::vector<double> position;      ///< joint angles as the servos measure them [rad]
+  std::vector<double> velocity;      ///< joint speeds [rad/s]
+  std::vector<double> effort;        ///< motor torque at the output, tau_m of servo.h [N m]
+  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();  ///< base_link in the world
+  Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();   ///< of base_link's origin, world [m/s]
+  Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();  ///< world [rad/s]
+  Eigen::Vector3d imu_linear_acceleration = Eigen::Vector3d::Zero();  ///< specific force, base_link frame, low-passed (imu_filter) [m/s^2]
+  bool fallen = false;               ///< tilt > fall_tilt or base height < ratio * standing height
+  double standing_height = 0.0;      ///< base_link height at the start pose [m]
+  int contacts = 0;                  ///< contact points of the last step
+  std::uint64_t steps = 0;           ///< physics steps since creation
+  std::uint64_t resets = 0;          ///< resets (requested or after a blow-up)
+  std::uint64_t blowups = 0;         ///< non-finite states detected
+};
+
+enum class StepResult { kOk, kBlowUp };  ///< kBlowUp: non-finite state found, robot reset
+
+class Simulator {
+ public:
+  /// Builds the world; nullptr with a one-line `*error` on a bad URDF or configuration.
+  static std::unique_ptr<Simulator> create(const std::string& urdf_xml, const SimConfig& sim,
+                                           const ServoConfig& servos, std::string* error);
+  ~Simulator();
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
+
+  const RobotModel& model() const { return model_; }
+  const SimConfig& config() const { return config_; }
+  double dt() const { return config_.physics_dt; }
+  int numJoints() const { return static_cast<int>(model_.joints.size()); }
+  int jointIndex(const std::string& name) const { return model_.jointIndex(name); }
+  const std::string& jointName(int j) const { return model_.joints[j].name; }
+  const Servo& servo(int j) const { return servos_[j]; }
+  const std::vector<double>& startPositions() const { return start_q_; }
+
+  /// Commands joint j to angle q [rad] (reaches the servo after its latency). Real-time safe.
+  void setTarget(int j, double q) { servos_[j].command(q); }
+  /// Switches every servo's torque on or off (off: the joints are free but for gear friction).
+  void setTorqueEnabled(bool on);
+
+  /// One physics step of dt. Real-time safe (no allocation, no logging).
+  StepResult step();
+
+  /// Applies `impulse` [N s] (world frame) at the centre of mass of `link`, spread evenly over
+  /// max(1, round(duration / dt)) steps starting with the next. False with `*error` when the link
+  /// is unknown or the values are not finite or absurd (|impulse| > 1000 N s, duration > 10 s).
+  bool push(const std::string& link, const Eigen::Vector3d& impulse, double duration, std::string* error);
+
+  /// Rebuilds the world with the robot standing in its start pose; targets = start pose.
+  void reset();
+
+  /// Contact points of the last step (cheap; state() reads every joint).
+  int contactCount() const { return state_.contacts; }
+  /// The state after the last step (joint values are read on demand).
+  const SimState& state();
+
+  // For tests and tools.
+  dWorldID world() const { return world_; }
+  dBodyID body(int b) const { return robot_.bodies[b]; }
+  dJointID joint(int j) const { return robot_.joints[j]; }
+  /// Total linear momentum of the robot [N s], world frame.
+  Eigen::Vector3d linearMomentum() const;
+  /// World pose of a link from the ODE bodies.
+  Eigen::Isometry3d linkPose(int link) const;
+
+ private:
+  Simulator() = default;
+  bool build(std::string* error);
+  void destroyWorld();
+  bool finiteState() const;
+
+  struct Push {
+    int body = -1;
+    Eigen::Vector3d force = Eigen::Vector3d::Zero();  ///< [N]
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();  ///< application point, body frame [m]
+    int steps_left = 0;
+  };
+
+  RobotModel model_;
+  SimConfig config_;
+  ServoConfig servo_config_;
+  std::vector<ServoParams> servo_params_;
+  std::vector<Servo> servos_;
+  std::vector<double> start_q_;
+  std::vector<double> torque_;
+  std::vector<Push> pushes_;
+  bool torque_on_ = true;
+  unsigned long rand_state_ = 0;  ///< this world's ODE random state (dRand is global in ODE)
+
+  dWorldID world_ = nullptr;
+  dSpaceID space_ = nullptr;
+  std::vector<dGeomID> world_geoms_;
+  OdeRobot robot_;
+  std::unique_ptr<Contacts> contacts_;
+  Eigen::Vector3d prev_base_vel_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_acc_ = Eigen::Vector3d::Zero();  ///< filtered specific force, world [m/s^2]
+  Eigen::Isometry3d base_in_body_ = Eigen::Isometry3d::Identity();  ///< base_link in body 0's frame
+  SimState state_;
+};
+
+}  // namespace omni_gait_sim

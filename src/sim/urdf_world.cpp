@@ -1,0 +1,298 @@
+#include "urdf_world.h"
+
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <Eigen/Eigenvalues>
+#include <cstdint>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+namespace omni_gait_sim {
+namespace {
+
+Eigen::Isometry3d toIso(const urdf::Pose& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
+  T.linear() = Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z)
+                   .normalized().toRotationMatrix();
+  return T;
+}
+
+bool isLeftLeg(const std::string& n) { return n.rfind("left_", 0) == 0 && n.find("arm") == std::string::npos &&
+                                               n.find("shoulder") == std::string::npos && n.find("forearm") == std::string::npos; }
+bool isRightLeg(const std::string& n) { return n.rfind("right_", 0) == 0 && n.find("arm") == std::string::npos &&
+                                                n.find("shoulder") == std::string::npos && n.find("forearm") == std::string::npos; }
+
+}  // namespace
+
+void toOde(const Eigen::Matrix3d& R, dMatrix3 out) {
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) out[i * 4 + j] = R(i, j);
+    out[i * 4 + 3] = 0.0;
+  }
+}
+
+Eigen::Matrix3d fromOde(const dReal* R) {
+  Eigen::Matrix3d M;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) M(i, j) = R[i * 4 + j];
+  return M;
+}
+
+int RobotModel::linkIndex(const std::string& name) const {
+  for (size_t i = 0; i < links.size(); ++i)
+    if (links[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int RobotModel::jointIndex(const std::string& name) const {
+  for (size_t i = 0; i < joints.size(); ++i)
+    if (joints[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+double RobotModel::totalMass() const {
+  double m = 0.0;
+  for (const auto& b : bodies) m += b.mass;
+  return m;
+}
+
+bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* error) {
+  if (xml.find("<robot") == std::string::npos) {
+    *error = "robot_description is not a URDF (no <robot> element)";
+    return false;
+  }
+  // urdfdom reports its own errors through console_bridge; the caller prints one line instead.
+  console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
+  if (!model || !model->getRoot()) {
+    *error = "robot_description could not be parsed as URDF (urdfdom rejected it)";
+    return false;
+  }
+  RobotModel m;
+  std::string err;
+  // Depth-first from the root: parents are stored before their children.
+  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
+      [&](const urdf::LinkConstSharedPtr& l, int parent) {
+        if (!err.empty()) return;
+        Link link;
+        link.name = l->name;
+        link.parent = parent;
+        if (l->inertial) {
+          const auto& in = *l->inertial;
+          const Eigen::Isometry3d T = toIso(in.origin);
+          link.mass = in.mass;
+          link.com = T.translation();
+          Eigen::Matrix3d I;
+          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+          link.inertia = T.linear() * I * T.linear().transpose();
+        }
+        const int self = static_cast<int>(m.links.size());
+        bool movable = false;
+        if (parent >= 0) {
+          const auto& j = *l->parent_joint;
+          link.origin = toIso(j.parent_to_joint_origin_transform);
+          if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
+            movable = true;
+            Joint jj;
+            jj.name = j.name;
+            jj.child_link = self;
+            jj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+            if (jj.axis.norm() < 1e-9) {
+              err = "joint " + j.name + " has a zero axis";
+              return;
+            }
+            jj.axis.normalize();
+            if (j.type == urdf::Joint::REVOLUTE && j.limits) {
+              jj.lower = j.limits->lower;
+              jj.upper = j.limits->upper;
+            }
+            if (j.limits) {
+              jj.effort = j.limits->effort;
+              jj.velocity = j.limits->velocity;
+            }
+            link.joint = static_cast<int>(m.joints.size());
+            m.joints.push_back(jj);
+          } else if (j.type != urdf::Joint::FIXED) {
+            err = "joint " + j.name + ": only revolute, continuous and fixed joints are supported";
+            return;
+          }
+        }
+        if (parent < 0 || movable) {
+          Body b;
+          b.name = l->name;
+          b.root_link = self;
+          link.body = static_cast<int>(m.bodies.size());
+          m.bodies.push_back(b);
+        } else {
+          link.body = m.links[parent].body;
+          link.in_body = m.links[parent].in_body * link.origin;
+        }
+        for (const auto& c : l->collision_array) {
+          Shape s;
+          const auto& g = c->geometry;
+          if (!g) continue;
+          if (g->type == urdf::Geometry::BOX) {
+            const auto& bx = static_cast<const urdf::Box&>(*g);
+            s.type = Shape::kBox;
+            s.dims = Eigen::Vector3d(bx.dim.x, bx.dim.y, bx.dim.z);
+          } else if (g->type == urdf::Geometry::SPHERE) {
+            s.type = Shape::kSphere;
+            s.dims.x() = static_cast<const urdf::Sphere&>(*g).radius;
+          } else if (g->type == urdf::Geometry::CYLINDER) {
+            const auto& cy = static_cast<const urdf::Cylinder&>(*g);
+            s.type = Shape::kCylinder;
+            s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
+          } else {
+            err = "link " + l->name + ": only box, sphere and cylinder collisions are supported";
+            return;
+          }
+          s.pose = link.in_body * toIso(c->origin);
+          m.bodies[link.body].shapes.push_back(s);
+        }
+        m.links.push_back(link);
+        for (const auto& c : l->child_links) visit(c, self);
+      };
+  visit(model->getRoot(), -1);
+  if (!err.empty()) {
+    *error = err;
+    return false;
+  }
+  // Lump the links' masses into their bodies (parallel axis theorem).
+  for (auto& b : m.bodies) {
+    double mass = 0.0;
+    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+    for (const auto& l : m.links) {
+      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      mass += l.mass;
+      mc += l.mass * (l.in_body * l.com);
+    }
+    if (!(mass > 0.0)) {
+      *error = "link " + b.name + " (a body of its own) has no mass";
+      return false;
+    }
+    b.mass = mass;
+    b.com = mc / mass;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const auto& l : m.links) {
+      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      const Eigen::Matrix3d R = l.in_body.linear();
+      const Eigen::Vector3d d = l.in_body * l.com - b.com;
+      I += R * l.inertia * R.transpose() + l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    b.inertia = I;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+    if (!(es.eigenvalues().minCoeff() > 0.0)) {
+      *error = "link " + b.name + ": inertia tensor is not positive definite";
+      return false;
+    }
+  }
+  for (auto& j : m.joints) {
+    j.child_body = m.links[j.child_link].body;
+    j.parent_body = m.links[m.links[j.child_link].parent].body;
+  }
+  *out = std::move(m);
+  return true;
+}
+
+void RobotModel::forwardKinematics(const std::vector<double>& q, const Eigen::Isometry3d& root,
+                                   std::vector<Eigen::Isometry3d>* poses) const {
+  poses->resize(links.size());
+  for (size_t i = 0; i < links.size(); ++i) {
+    const Link& l = links[i];
+    if (l.parent < 0) {
+      (*poses)[i] = root;
+      continue;
+    }
+    Eigen::Isometry3d T = (*poses)[l.parent] * l.origin;
+    if (l.joint >= 0) T.rotate(Eigen::AngleAxisd(q[l.joint], joints[l.joint].axis));
+    (*poses)[i] = T;
+  }
+}
+
+OdeRobot buildOdeRobot(const RobotModel& m, dWorldID world, dSpaceID space,
+                       const std::vector<double>& armature, const std::vector<double>& coulomb,
+                       double stop_erp, double stop_cfm) {
+  OdeRobot r;
+  std::vector<Eigen::Isometry3d> poses;
+  m.forwardKinematics(std::vector<double>(m.joints.size(), 0.0), Eigen::Isometry3d::Identity(), &poses);
+  std::vector<Eigen::Matrix3d> inertia(m.bodies.size());
+  for (size_t b = 0; b < m.bodies.size(); ++b) inertia[b] = m.bodies[b].inertia;
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const Joint& jt = m.joints[j];
+    const Eigen::Vector3d n = m.links[jt.child_link].in_body.linear() * jt.axis;
+    inertia[jt.child_body] += armature[j] * n * n.transpose();
+  }
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const Body& bd = m.bodies[b];
+    dBodyID id = dBodyCreate(world);
+    dMass mass;
+    const Eigen::Matrix3d& I = inertia[b];
+    dMassSetParameters(&mass, bd.mass, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
+    dBodySetMass(id, &mass);
+    const Eigen::Isometry3d& T = poses[bd.root_link];
+    const Eigen::Vector3d p = T * bd.com;
+    dBodySetPosition(id, p.x(), p.y(), p.z());
+    dMatrix3 R;
+    toOde(T.linear(), R);
+    dBodySetRotation(id, R);
+    r.bodies.push_back(id);
+    unsigned long cat = kCatBody, coll = kCatWorld;
+    if (isLeftLeg(bd.name)) cat = kCatLeftLeg, coll = kCatWorld | kCatRightLeg;
+    if (isRightLeg(bd.name)) cat = kCatRightLeg, coll = kCatWorld | kCatLeftLeg;
+    for (const Shape& s : bd.shapes) {
+      dGeomID g = nullptr;
+      if (s.type == Shape::kBox) g = dCreateBox(space, s.dims.x(), s.dims.y(), s.dims.z());
+      if (s.type == Shape::kSphere) g = dCreateSphere(space, s.dims.x());
+      if (s.type == Shape::kCylinder) g = dCreateCylinder(space, s.dims.x(), s.dims.y());
+      dGeomSetBody(g, id);
+      const Eigen::Vector3d o = s.pose.translation() - bd.com;  // body frame = root link axes at com
+      dGeomSetOffsetPosition(g, o.x(), o.y(), o.z());
+      dMatrix3 Rg;
+      toOde(s.pose.linear(), Rg);
+      dGeomSetOffsetRotation(g, Rg);
+      dGeomSetCategoryBits(g, cat);
+      dGeomSetCollideBits(g, coll);
+      dGeomSetData(g, reinterpret_cast<void*>(static_cast<std::uintptr_t>(b + 1)));
+      r.geoms.push_back(g);
+    }
+  }
+  for (size_t j = 0; j < m.joints.size(); ++j) {
+    const Joint& jt = m.joints[j];
+    dJointID h = dJointCreateHinge(world, nullptr);
+    dJointAttach(h, r.bodies[jt.child_body], r.bodies[jt.parent_body]);
+    const Eigen::Isometry3d& T = poses[jt.child_link];
+    const Eigen::Vector3d a = T.translation(), ax = T.linear() * jt.axis;
+    dJointSetHingeAnchor(h, a.x(), a.y(), a.z());
+    dJointSetHingeAxis(h, ax.x(), ax.y(), ax.z());
+    if (jt.lower > -1e8) {
+      dJointSetHingeParam(h, dParamLoStop, jt.lower);
+      dJointSetHingeParam(h, dParamHiStop, jt.upper);
+      dJointSetHingeParam(h, dParamStopERP, stop_erp);
+      dJointSetHingeParam(h, dParamStopCFM, stop_cfm);
+    }
+    dJointSetHingeParam(h, dParamVel, 0.0);
+    dJointSetHingeParam(h, dParamFMax, coulomb[j]);
+    r.joints.push_back(h);
+  }
+  return r;
+}
+
+void placeOdeRobot(const RobotModel& m, const OdeRobot& r, const std::vector<Eigen::Isometry3d>& poses) {
+  for (size_t b = 0; b < m.bodies.size(); ++b) {
+    const Body& bd = m.bodies[b];
+    const Eigen::Isometry3d& T = poses[bd.root_link];
+    const Eigen::Vector3d p = T * bd.com;
+    dBodySetPosition(r.bodies[b], p.x(), p.y(), p.z());
+    dMatrix3 R;
+    toOde(T.linear(), R);
+    dBodySetRotation(r.bodies[b], R);
+    dBodySetLinearVel(r.bodies[b], 0, 0, 0);
+    dBodySetAngularVel(r.bodies[b], 0, 0, 0);
+  }
+}
+
+}  // namespace omni_gait_sim

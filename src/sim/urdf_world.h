@@ -1,0 +1,107 @@
+// URDF -> rigid bodies for ODE. RobotModel is the kinematic and inertial description read from a
+// URDF with urdfdom (links joined by fixed joints are lumped into one body, as Gazebo does);
+// buildOdeRobot() creates the ODE bodies (at the bodies' centres of mass, with their inertia
+// tensors), collision geoms and hinges (with limits and Coulomb friction) in a given pose.
+#pragma once
+
+#include <ode/ode.h>
+
+#include <Eigen/Geometry>
+#include <string>
+#include <vector>
+
+namespace omni_gait_sim {
+
+/// A collision shape of a body, in the frame of the body's root link.
+struct Shape {
+  enum Type { kBox, kSphere, kCylinder } type = kBox;
+  Eigen::Vector3d dims = Eigen::Vector3d::Zero();  ///< box edges / (radius) / (radius, length) [m]
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  ///< in the root link's frame
+};
+
+/// One URDF link.
+struct Link {
+  std::string name;
+  int parent = -1;   ///< parent link index (-1 for the root)
+  int joint = -1;    ///< index of the movable joint whose child this is, or -1 (root or fixed)
+  int body = 0;      ///< the body this link belongs to
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();  ///< parent frame -> this frame at q = 0
+  Eigen::Isometry3d in_body = Eigen::Isometry3d::Identity();  ///< this frame in the body root link's frame
+  double mass = 0.0;                 ///< this link's own mass [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();  ///< own centre of mass, link frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< own inertia about com, link frame [kg m^2]
+};
+
+/// One movable (revolute) joint.
+struct Joint {
+  std::string name;
+  int child_link = -1;
+  int parent_body = -1, child_body = -1;
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();  ///< unit axis in the child link frame
+  double lower = -1e9, upper = 1e9;  ///< position limits [rad] (continuous: none)
+  double effort = 0.0, velocity = 0.0;  ///< URDF limits [N m], [rad/s] (informative)
+};
+
+/// One rigid body: a movable link with the fixed-joint links lumped into it.
+struct Body {
+  std::string name;  ///< its root link's name
+  int root_link = -1;
+  double mass = 0.0;                               ///< [kg]
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();   ///< in the root link frame [m]
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about com, root link axes [kg m^2]
+  std::vector<Shape> shapes;
+};
+
+/// The robot as read from a URDF. Links are stored parents first.
+struct RobotModel {
+  std::vector<Link> links;
+  std::vector<Joint> joints;
+  std::vector<Body> bodies;  ///< bodies[0] holds the root link
+
+  /// Parses `xml`; false with a one-line `*error` when the URDF is invalid or unsupported
+  /// (prismatic/floating/planar joints, meshes, a movable link without mass).
+  static bool fromUrdf(const std::string& xml, RobotModel* out, std::string* error);
+
+  int linkIndex(const std::string& name) const;
+  int jointIndex(const std::string& name) const;
+  double totalMass() const;
+
+  /// World poses of all links for joint angles q (size joints.size()) [rad] and root pose.
+  void forwardKinematics(const std::vector<double>& q, const Eigen::Isometry3d& root,
+                         std::vector<Eigen::Isometry3d>* link_poses) const;
+};
+
+/// ODE objects of a built robot.
+struct OdeRobot {
+  std::vector<dBodyID> bodies;
+  std::vector<dJointID> joints;
+  std::vector<dGeomID> geoms;
+};
+
+/// Geom categories (dGeomSetCategoryBits): the left and the right leg collide with each other,
+/// every robot geom collides with the world, nothing else within the robot.
+enum GeomCategory : unsigned long {
+  kCatWorld = 1ul,
+  kCatBody = 2ul,
+  kCatLeftLeg = 4ul,
+  kCatRightLeg = 8ul,
+};
+
+/// Creates the robot in `world`/`space` in its zero pose with the root link at the origin (ODE
+/// takes a hinge's zero angle from the pose at creation). `armature[j]` [kg m^2] is added to
+/// joint j's child body about the joint axis (reflected rotor inertia); `coulomb[j]` [N m] becomes
+/// the hinge's friction (dParamVel = 0, dParamFMax = coulomb). Hinges are attached (child,
+/// parent), so that dJointGetHingeAngle is the URDF angle (child about +axis w.r.t. the parent).
+OdeRobot buildOdeRobot(const RobotModel& m, dWorldID world, dSpaceID space,
+                       const std::vector<double>& armature, const std::vector<double>& coulomb,
+                       double stop_erp, double stop_cfm);
+
+/// Moves the bodies to the link poses of forwardKinematics() and zeroes their velocities.
+void placeOdeRobot(const RobotModel& m, const OdeRobot& r,
+                   const std::vector<Eigen::Isometry3d>& link_poses);
+
+/// Eigen <-> ODE rotation helpers.
+void toOde(const Eigen::Matrix3d& R, dMatrix3 out);
+Eigen::Matrix3d fromOde(const dReal* R);
+
+}  // namespace omni_gait_sim
