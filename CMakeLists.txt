@@ -23,7 +23,8 @@ generate_messages(DEPENDENCIES std_msgs geometry_msgs)
 
 catkin_package(
   INCLUDE_DIRS include
-  CATKIN_DEPENDS message_runtime std_msgs geometry_msgs
+  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs nav_msgs std_srvs
+    rosgraph_msgs
   DEPENDS EIGEN3)
 
 # The gait engine: header-only, standard library and Eigen only (no ROS).

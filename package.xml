@@ -27,11 +27,12 @@
   <depend>libode-dev</depend>
 
   <build_depend>message_generation</build_depend>
+  <build_depend>benchmark</build_depend>
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbash</exec_depend>
+  <exec_depend>rviz</exec_depend>
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
-  <test_depend>benchmark</test_depend>
 </package>

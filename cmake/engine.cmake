@@ -3,6 +3,8 @@ add_library(omni_gait_yaml src/yaml_config.cpp)
 target_include_directories(omni_gait_yaml PUBLIC include src ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(omni_gait_yaml PUBLIC omni_gait_engine yaml-cpp)
 
+install(TARGETS omni_gait_yaml ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+
 add_executable(gait_pattern src/gait_pattern_main.cpp)
 target_link_libraries(gait_pattern omni_gait_yaml)
 set_target_properties(gait_pattern PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
