@@ -67,13 +67,19 @@ inline constexpr std::size_t kNumGaitParams = 30;
 /// Number of scalar parameters in ArmConfig.
 inline constexpr std::size_t kNumArmParams = 4;
 
-/// Name, Table I denotation and unit of one parameter, with a pointer to its member.
-struct ParamInfo {
+/// Name, denotation and unit of one parameter of `Config`, with a pointer to its member.
+template <typename Config>
+struct ParamEntry {
   const char* name;         ///< key in YAML files and on the parameter server, e.g. "C8"
   const char* denotation;   ///< Table I's denotation
   const char* unit;         ///< unit, e.g. "rad"
-  double GaitConfig::*member;
+  double Config::*member;
 };
+
+/// A parameter of GaitConfig.
+using ParamInfo = ParamEntry<GaitConfig>;
+/// A parameter of ArmConfig.
+using ArmParamInfo = ParamEntry<ArmConfig>;
 
 /// The parameters in the order of Table I, then T0.
 inline const std::array<ParamInfo, kNumGaitParams>& gaitParams() {
@@ -127,14 +133,6 @@ auto findByName(const Table& table, const std::string& name) -> decltype(&table[
 inline const ParamInfo* findGaitParam(const std::string& name) {
   return detail::findByName(gaitParams(), name);
 }
-
-/// Name and pointer of one arm parameter.
-struct ArmParamInfo {
-  const char* name;         ///< key, e.g. "arm_swing"
-  const char* denotation;   ///< what it is
-  const char* unit;         ///< unit
-  double ArmConfig::*member;
-};
 
 /// The Arm Interface's parameters.
 inline const std::array<ArmParamInfo, kNumArmParams>& armParams() {
