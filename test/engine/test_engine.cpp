@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "alloc_counter.h"
-#include "omni_gait/engine.h"
+#include "omni_gait/omni_gait.h"
 #include "test_util.h"
 
 using namespace omni_gait;
