@@ -41,6 +41,7 @@ if(OMNI_GAIT_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/sim.cmake)
 endif()
 if(OMNI_GAIT_BUILD_NODE)
   include(cmake/node.cmake OPTIONAL)  # gait_node
+  include(cmake/scenarios.cmake OPTIONAL)  # scenario runner and its rostests (needs sim_node)
 endif()
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})

@@ -1,17 +1,61 @@
 // walk_probe: an open-loop walking experiment in-process, without ROS: the gait engine drives the
 // simulator core's servo targets at the control rate, nothing flows back from the simulator to
-// the gait. Deterministic and as fast as the physics allows; for finding and tuning parameters.
+// the gait. Deterministic and as fast as the physics allows; for finding and tuning parameters
+// and for the paper's experiments (pushes, the board, compliant against stiff servos).
 //
-//   walk_probe --config GAIT.yaml [--segment vx,vy,vphi,seconds]... [--urdf F] [--sim F]
-//              [--servo F] [--preset NAME] [--rate HZ] [--trace FILE.csv]
+//   walk_probe --config GAIT.yaml [--segment vx,vy,vphi,seconds | --segment stop,seconds]...
+//              [--param NAME=VALUE]... [--push t,link,ix,iy,iz[,duration]]...
+//              [--obstacle sx,sy,sz,x,y,z[,roll,pitch,yaw]]... [--preset NAME]
+//              [--urdf F] [--sim F] [--servo F] [--rate HZ] [--trace FILE.csv] [--json FILE]
+//              [--soft-start] [--start-in-place [--in-place-time S]] [--finish-stop] [--restart-hold S]
 //
 // Segments give the normalized gait velocity target V~ (eq. (20)); "0,0,0,T" steps in place and
-// "stop,T" stops. Prints one line per segment (achieved mean velocity) and a summary.
+// "stop,T" stops (walk = false). --param overrides one gait parameter of the config (C1-C27, Ct0,
+// Ct1, nominal_period; the set is validated as a whole). --push applies a world-frame impulse
+// [N s] at the centre of mass of `link` through Simulator::push, spread over `duration` (default
+// 0.05 s), starting at the first control tick at or after sim time t. --obstacle adds a static box
+// (size, centre [m], optional roll pitch yaw [rad]) to the world before it is built. --preset
+// picks a servo preset of the servo file for the leg joints (e.g. stiff).
+// Prints one line per segment (achieved mean velocity in the robot's heading frame) and a summary.
+//
+// Start/stop experiment switches (each emulates a proposed engine change from the outside, still
+// open loop: they act only on the engine's input and configuration, from the engine's own state
+// and the run's clock; nothing from the simulator):
+//   --restart-hold S   after a stop, hold a walk request back until the engine has been halted
+//                      for S seconds (default 0: off, the request goes through at once).
+//   --finish-stop      a walk request that comes while the engine is stopping is held back until
+//                      the stop has ended in the halt pose (instead of blending back in from the
+//                      current blend); combine with --soft-start.
+//   --start-in-place   while the engine is halted or starting, the velocity given to it is zero:
+//                      the first step of every start is a step in place, the slew (21)-(23) to
+//                      the commanded velocity begins once the pattern is fully blended in.
+//   --in-place-time S  with --start-in-place: also keep the velocity at zero until S seconds
+//                      after the start began (default 0).
+//   --soft-start       every start from the halt pose (the first one too) begins with the leg
+//                      lift and ground push off (C6 = C7 = C8 = C9 = 0, set while halted; the halt
+//                      pose does not use them) and slews them back to the configured values from
+//                      the first tick of the start (the engine's own slew: max(0.5 s, change /
+//                      0.2 per s)), so that the lateral hip swing moves the trunk over the support
+//                      foot before the swing foot lifts. Uses only GaitEngine::setConfig.
+//
+// Tracking error: per leg joint, the target the engine sent for a control tick minus the angle
+// the servo measures at the end of that tick (so it includes the servo's latency), RMS and largest
+// magnitude over all ticks of the run, and over the ticks of walking segments with full blend.
+//
+// --trace columns: t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee,
+//   state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment
+//   (base_link pose in the world; roll and pitch of the trunk [rad]; vx, vy base_link velocity in
+//   its heading frame [m/s], wz yaw rate [rad/s]; state 0 halted, 1 starting, 2 walking,
+//   3 stopping; walk_in the walk flag given to the engine; segment the index of the --segment).
+//
+// Exit status: 0 when the robot did not fall, 1 when it fell, 2 on bad options or files.
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -28,6 +72,16 @@ struct Segment {
   double duration = 0.0;
 };
 
+struct PushSpec {
+  double time = 0.0;
+  std::string link;
+  Eigen::Vector3d impulse = Eigen::Vector3d::Zero();
+  double duration = 0.05;
+  bool done = false;
+  double applied_at = -1.0, tau = 0.0;  // when applied, and the motion phase then
+  int support = 0;
+};
+
 [[noreturn]] void fail(const std::string& m) {
   std::fprintf(stderr, "walk_probe: error: %s\n", m.c_str());
   std::exit(2);
@@ -41,21 +95,32 @@ std::string readFile(const std::string& path) {
   return ss.str();
 }
 
+double parseNumber(const std::string& part, const std::string& opt, const std::string& whole) {
+  char* end = nullptr;
+  const double x = std::strtod(part.c_str(), &end);
+  if (part.empty() || end == part.c_str() || *end || !std::isfinite(x))
+    fail("bad number '" + part + "' in " + opt + " " + whole);
+  return x;
+}
+
+std::vector<std::string> splitComma(const std::string& s) {
+  std::vector<std::string> parts;
+  std::stringstream ss(s);
+  std::string part;
+  while (std::getline(ss, part, ',')) parts.push_back(part);
+  return parts;
+}
+
 Segment parseSegment(const std::string& s) {
   Segment seg;
   std::vector<double> v;
-  std::stringstream ss(s);
-  std::string part;
   bool stop = false;
-  while (std::getline(ss, part, ',')) {
+  for (const std::string& part : splitComma(s)) {
     if (part == "stop") {
       stop = true;
       continue;
     }
-    char* end = nullptr;
-    const double x = std::strtod(part.c_str(), &end);
-    if (end == part.c_str() || *end || !std::isfinite(x)) fail("bad number '" + part + "' in --segment " + s);
-    v.push_back(x);
+    v.push_back(parseNumber(part, "--segment", s));
   }
   if (stop && v.size() == 1) {
     seg.walk = false;
@@ -70,6 +135,32 @@ Segment parseSegment(const std::string& s) {
   return seg;
 }
 
+PushSpec parsePush(const std::string& s) {
+  const std::vector<std::string> p = splitComma(s);
+  if (p.size() != 5 && p.size() != 6) fail("--push takes t,link,ix,iy,iz[,duration], got '" + s + "'");
+  PushSpec push;
+  push.time = parseNumber(p[0], "--push", s);
+  push.link = p[1];
+  push.impulse = Eigen::Vector3d(parseNumber(p[2], "--push", s), parseNumber(p[3], "--push", s),
+                                 parseNumber(p[4], "--push", s));
+  if (p.size() == 6) push.duration = parseNumber(p[5], "--push", s);
+  if (push.time < 0) fail("--push time must be >= 0");
+  return push;
+}
+
+omni_gait_sim::Obstacle parseObstacle(const std::string& s, int n) {
+  const std::vector<std::string> p = splitComma(s);
+  if (p.size() != 6 && p.size() != 9) fail("--obstacle takes sx,sy,sz,x,y,z[,roll,pitch,yaw], got '" + s + "'");
+  omni_gait_sim::Obstacle o;
+  o.name = "obstacle" + std::to_string(n);
+  for (int i = 0; i < 3; ++i) {
+    o.size[i] = parseNumber(p[i], "--obstacle", s);
+    if (!(o.size[i] > 0)) fail("--obstacle sizes must be positive");
+  }
+  for (std::size_t i = 3; i < p.size(); ++i) o.pose[i - 3] = parseNumber(p[i], "--obstacle", s);
+  return o;
+}
+
 double yawOf(const Eigen::Isometry3d& T) {
   const Eigen::Matrix3d R = T.rotation();
   return std::atan2(R(1, 0), R(0, 0));
@@ -80,14 +171,60 @@ double tiltOf(const Eigen::Isometry3d& T) {
   return std::acos(c);
 }
 
+// Roll and pitch of Z-Y-X Euler angles (yaw first).
+void rollPitchOf(const Eigen::Isometry3d& T, double* roll, double* pitch) {
+  const Eigen::Matrix3d R = T.rotation();
+  *pitch = std::asin(std::clamp(-R(2, 0), -1.0, 1.0));
+  *roll = std::atan2(R(2, 1), R(2, 2));
+}
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string jsonString(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') o += '\\';
+    o += c;
+  }
+  return o + "\"";
+}
+
+struct SegmentResult {
+  Segment seg;
+  double start = 0, duration = 0, vx = 0, vy = 0, wz = 0;
+  bool fell = false;
+};
+
+struct ErrorStats {
+  double sum_sq = 0, max_abs = 0;
+  long n = 0;
+  void add(double e) {
+    sum_sq += e * e;
+    max_abs = std::max(max_abs, std::fabs(e));
+    ++n;
+  }
+  double rms() const { return n ? std::sqrt(sum_sq / n) : std::nan(""); }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const auto wall_start = std::chrono::steady_clock::now();
   std::string src = OMNI_GAIT_SOURCE_DIR;
   std::string config_path, urdf_path = src + "/urdf/omni_gait.urdf", sim_path = src + "/config/sim.yaml",
-                           servo_path = src + "/config/servo.yaml", preset, trace_path;
-  double rate = 100.0;
+                           servo_path = src + "/config/servo.yaml", preset, trace_path, json_path;
+  double rate = 100.0, restart_hold = 0.0;
+  bool soft_start = false, finish_stop = false, start_in_place = false;
+  double in_place_time = 0.0, started_at = 0.0;
   std::vector<Segment> segments;
+  std::vector<PushSpec> pushes;
+  std::vector<omni_gait_sim::Obstacle> obstacles;
+  std::vector<std::pair<std::string, double>> params;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     auto val = [&]() -> std::string {
@@ -96,31 +233,70 @@ int main(int argc, char** argv) {
     };
     if (a == "--config") config_path = val();
     else if (a == "--segment") segments.push_back(parseSegment(val()));
-    else if (a == "--urdf") urdf_path = val();
+    else if (a == "--push") pushes.push_back(parsePush(val()));
+    else if (a == "--obstacle") obstacles.push_back(parseObstacle(val(), static_cast<int>(obstacles.size())));
+    else if (a == "--param") {
+      const std::string p = val();
+      const auto eq = p.find('=');
+      if (eq == std::string::npos) fail("--param takes NAME=VALUE, got '" + p + "'");
+      params.emplace_back(p.substr(0, eq), parseNumber(p.substr(eq + 1), "--param", p));
+    } else if (a == "--urdf") urdf_path = val();
     else if (a == "--sim") sim_path = val();
     else if (a == "--servo") servo_path = val();
     else if (a == "--preset") preset = val();
-    else if (a == "--rate") rate = std::atof(val().c_str());
+    else if (a == "--rate") rate = parseNumber(val(), "--rate", "");
     else if (a == "--trace") trace_path = val();
+    else if (a == "--json") json_path = val();
+    else if (a == "--restart-hold") restart_hold = parseNumber(val(), "--restart-hold", "");
+    else if (a == "--soft-start") soft_start = true;
+    else if (a == "--finish-stop") finish_stop = true;
+    else if (a == "--start-in-place") start_in_place = true;
+    else if (a == "--in-place-time") in_place_time = parseNumber(val(), "--in-place-time", "");
     else fail("unknown option '" + a + "'");
   }
   if (segments.empty()) segments.push_back(parseSegment("1,0,0,10"));
   if (!(rate > 0 && rate <= 1000)) fail("--rate must be in (0, 1000] Hz");
+  if (restart_hold < 0) fail("--restart-hold must be >= 0");
 
   omni_gait::GaitConfig gait;
   omni_gait::ArmConfig arms;
   std::string err;
   if (!config_path.empty() && !omni_gait::loadConfigYaml(config_path, &gait, &arms, &err)) fail(err);
+  for (const auto& p : params) {
+    const omni_gait::ParamInfo* info = omni_gait::findGaitParam(p.first);
+    if (!info) fail("--param: unknown gait parameter '" + p.first + "'");
+    gait.*(info->member) = p.second;
+  }
   omni_gait_sim::SimConfig sim_cfg;
   omni_gait_sim::ServoConfig servo_cfg;
   if (!omni_gait_sim::loadSimConfig(sim_path, &sim_cfg, &err)) fail(err);
   if (!omni_gait_sim::loadServoConfig(servo_path, &servo_cfg, &err)) fail(err);
-  if (!preset.empty()) servo_cfg.preset = preset;
+  if (!preset.empty()) {
+    if (!servo_cfg.presets.count(preset)) fail("--preset: no preset '" + preset + "' in " + servo_path);
+    servo_cfg.preset = preset;
+  }
+  for (const auto& o : obstacles) sim_cfg.obstacles.push_back(o);
 
   // Start standing in the gait's halt pose.
   omni_gait::EngineOptions opt;
   opt.arms = arms;
-  omni_gait::GaitEngine engine(gait, opt);
+  std::unique_ptr<omni_gait::GaitEngine> engine_ptr;
+  omni_gait::GaitConfig no_lift = gait;
+  no_lift.C6 = no_lift.C7 = no_lift.C8 = no_lift.C9 = 0.0;
+  omni_gait::ValidConfig valid_gait, valid_no_lift;
+  try {
+    engine_ptr = std::make_unique<omni_gait::GaitEngine>(soft_start ? no_lift : gait, opt);
+  } catch (const std::invalid_argument& e) {
+    fail(e.what());
+  }
+  omni_gait::GaitEngine& engine = *engine_ptr;
+  {
+    omni_gait::ConfigError ce;
+    if (!omni_gait::ValidConfig::make(gait, engine.options(), &valid_gait, &ce) ||
+        !omni_gait::ValidConfig::make(no_lift, engine.options(), &valid_no_lift, &ce))
+      fail(ce.message);
+  }
+  int soft_starts = 0;
   omni_gait::GaitOutput out = engine.step(1.0 / rate, omni_gait::GaitInput{});
   const char* sides[2] = {"right_", "left_"};
   for (int s = 0; s < 2; ++s) {
@@ -140,9 +316,17 @@ int main(int argc, char** argv) {
   const double tick = steps_per_tick * sim->dt();
 
   std::FILE* trace = trace_path.empty() ? nullptr : std::fopen(trace_path.c_str(), "w");
-  if (trace) std::fprintf(trace, "t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee\n");
-  double t = 0, max_tilt = 0, fall_time = -1;
+  if (!trace_path.empty() && !trace) fail("cannot write '" + trace_path + "'");
+  if (trace)
+    std::fprintf(trace,
+                 "t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee,"
+                 "state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment\n");
+  ErrorStats err_all[2][6], err_walk[2][6];
+  std::vector<SegmentResult> results;
+  double t = 0, max_tilt = 0, fall_time = -1, halted_since = 0;
   bool fell = false;
+  int held_ticks = 0;
+  omni_gait::MotionState last_state = omni_gait::MotionState::kHalted;
   for (std::size_t k = 0; k < segments.size() && !fell; ++k) {
     const Segment& seg = segments[k];
     const double t0 = t;
@@ -152,10 +336,42 @@ int main(int argc, char** argv) {
     Eigen::Isometry3d prev = sim->state().base;
     omni_gait::GaitInput in;
     in.velocity = seg.v;
-    in.walk = seg.walk;
     const int ticks = static_cast<int>(std::lround(seg.duration / tick));
     for (int n = 0; n < ticks; ++n) {
+      // Pushes due at or before the end of this tick's start time.
+      for (PushSpec& p : pushes) {
+        if (p.done || p.time > t + 1e-9) continue;
+        if (!sim->push(p.link, p.impulse, p.duration, &err)) fail("--push: " + err);
+        p.done = true;
+        p.applied_at = t;
+        p.tau = out.tau;
+        p.support = static_cast<int>(out.support);
+      }
+      in.walk = seg.walk;
+      if (seg.walk && restart_hold > 0 && last_state == omni_gait::MotionState::kHalted && t > tick &&
+          t - halted_since < restart_hold - 1e-9) {
+        in.walk = false;  // emulated engine change: a restart waits until the halt has lasted
+        ++held_ticks;
+      }
+      if (seg.walk && finish_stop && last_state == omni_gait::MotionState::kStopping) {
+        in.walk = false;  // emulated engine change: a stop, once begun, ends in the halt pose
+        ++held_ticks;
+      }
+      in.velocity = seg.v;
+      if (start_in_place && (last_state == omni_gait::MotionState::kHalted || last_state == omni_gait::MotionState::kStarting ||
+                             t - started_at < in_place_time - 1e-9))
+        in.velocity.setZero();  // emulated engine change: accelerate only after the first step
       out = engine.step(tick, in);
+      if (last_state == omni_gait::MotionState::kHalted && out.state != omni_gait::MotionState::kHalted) started_at = t;
+      if (soft_start && last_state == omni_gait::MotionState::kHalted && out.state != omni_gait::MotionState::kHalted) {
+        engine.setConfig(valid_gait);  // lift and push slew in from this start on
+        ++soft_starts;
+      }
+      if (out.state == omni_gait::MotionState::kHalted && last_state != omni_gait::MotionState::kHalted) {
+        halted_since = t + tick;
+        if (soft_start) engine.setConfig(valid_no_lift);  // slews out while standing
+      }
+      last_state = out.state;
       for (int s = 0; s < 2; ++s) {
         for (int j = 0; j < 6; ++j) if (leg_idx[s][j] >= 0) sim->setTarget(leg_idx[s][j], out.legs[s][j]);
         for (int j = 0; j < 3; ++j) if (arm_idx[s][j] >= 0) sim->setTarget(arm_idx[s][j], out.arms[s][j]);
@@ -163,6 +379,14 @@ int main(int argc, char** argv) {
       for (int i = 0; i < steps_per_tick; ++i) sim->step();
       t += tick;
       const omni_gait_sim::SimState& st = sim->state();
+      const bool full_walk = seg.walk && out.state == omni_gait::MotionState::kWalking;
+      for (int s = 0; s < 2; ++s)
+        for (int j = 0; j < 6; ++j) {
+          if (leg_idx[s][j] < 0) continue;
+          const double e = out.legs[s][j] - st.position[leg_idx[s][j]];
+          err_all[s][j].add(e);
+          if (full_walk) err_walk[s][j].add(e);
+        }
       max_tilt = std::max(max_tilt, tiltOf(st.base));
       const double yaw_prev = yawOf(prev);
       double dyaw = yawOf(st.base) - yaw_prev;
@@ -172,9 +396,19 @@ int main(int argc, char** argv) {
       prev = st.base;
       if (trace) {
         const Eigen::Vector3d p = st.base.translation();
-        std::fprintf(trace, "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f\n", t, p.x(), p.y(), p.z(),
-                     yawOf(st.base), tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(), out.legs[0].hip_pitch,
-                     st.position[leg_idx[0][2]], out.legs[0].knee, st.position[leg_idx[0][3]]);
+        const double yaw = yawOf(st.base);
+        double roll, pitch;
+        rollPitchOf(st.base, &roll, &pitch);
+        const Eigen::Vector2d vh =
+            Eigen::Rotation2Dd(-yaw) * Eigen::Vector2d(st.base_linear_velocity.x(), st.base_linear_velocity.y());
+        std::fprintf(trace,
+                     "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,"
+                     "%d,%.4f,%.5f,%.5f,%.4f,%.4f,%.4f,%d,%.5f,%.5f,%.5f,%.5f,%zu\n",
+                     t, p.x(), p.y(), p.z(), yaw, tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(),
+                     out.legs[0].hip_pitch, st.position[leg_idx[0][2]], out.legs[0].knee,
+                     st.position[leg_idx[0][3]], static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
+                     vh.y(), st.base_angular_velocity.z(), in.walk ? 1 : 0, out.legs[0].ankle_pitch,
+                     st.position[leg_idx[0][4]], out.legs[0].hip_roll, st.position[leg_idx[0][1]], k);
       }
       if (st.fallen) {
         fell = true;
@@ -183,13 +417,108 @@ int main(int argc, char** argv) {
       }
     }
     const double dur = t - t0;
+    SegmentResult r;
+    r.seg = seg;
+    r.start = t0;
+    r.duration = dur;
+    r.vx = dur > 0 ? body_disp.x() / dur : 0;
+    r.vy = dur > 0 ? body_disp.y() / dur : 0;
+    r.wz = dur > 0 ? yaw_total / dur : 0;
+    r.fell = fell;
+    results.push_back(r);
     std::printf("segment %zu  cmd (%.2f, %.2f, %.2f)%s  %.1f s  mean v_x %.3f m/s  v_y %.3f m/s  w_z %.3f rad/s%s\n", k,
-                seg.v.x(), seg.v.y(), seg.v.z(), seg.walk ? "" : " stop", dur, body_disp.x() / dur,
-                body_disp.y() / dur, yaw_total / dur, fell ? "  FELL" : "");
+                seg.v.x(), seg.v.y(), seg.v.z(), seg.walk ? "" : " stop", dur, r.vx, r.vy, r.wz,
+                fell ? "  FELL" : "");
   }
+  for (const PushSpec& p : pushes) {
+    if (p.done)
+      std::printf("push at %.2f s on %s (%.3f, %.3f, %.3f) N s over %.3f s  tau %.3f\n", p.applied_at, p.link.c_str(),
+                  p.impulse.x(), p.impulse.y(), p.impulse.z(), p.duration, p.tau);
+    else
+      std::printf("push at %.2f s on %s not applied (run ended first)\n", p.time, p.link.c_str());
+  }
+  if (soft_start) std::printf("soft-start: %d starts\n", soft_starts);
+  if (restart_hold > 0 || finish_stop)
+    std::printf("restart-hold %.3f s%s: walk request held back for %d ticks\n", restart_hold,
+                finish_stop ? ", finish-stop" : "", held_ticks);
+  std::printf("tracking RMS (walking) r_hip_pitch %.4f r_knee %.4f l_hip_pitch %.4f l_knee %.4f rad\n",
+              err_walk[0][2].rms(), err_walk[0][3].rms(), err_walk[1][2].rms(), err_walk[1][3].rms());
   const Eigen::Isometry3d fin = sim->state().base;
   std::printf("summary: fell %s  fall_time %.2f  sim_time %.2f  final x %.3f y %.3f yaw %.3f  max_tilt %.3f rad\n",
               fell ? "yes" : "no", fall_time, t, fin.translation().x(), fin.translation().y(), yawOf(fin), max_tilt);
   if (trace) std::fclose(trace);
-  return 0;
+
+  if (!json_path.empty()) {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    std::ostringstream j;
+    j << "{\n";
+    j << "  \"config\": " << jsonString(config_path) << ",\n";
+    j << "  \"servo_preset\": " << jsonString(preset) << ",\n";
+    j << "  \"params\": {";
+    for (std::size_t i = 0; i < params.size(); ++i)
+      j << (i ? ", " : "") << jsonString(params[i].first) << ": " << jsonNumber(params[i].second);
+    j << "},\n";
+    j << "  \"rate\": " << jsonNumber(rate) << ",\n";
+    j << "  \"restart_hold\": " << jsonNumber(restart_hold) << ",\n";
+    j << "  \"soft_start\": " << (soft_start ? "true" : "false") << ",\n";
+    j << "  \"finish_stop\": " << (finish_stop ? "true" : "false") << ",\n";
+    j << "  \"start_in_place\": " << (start_in_place ? "true" : "false") << ",\n";
+    j << "  \"fell\": " << (fell ? "true" : "false") << ",\n";
+    j << "  \"fall_time\": " << (fell ? jsonNumber(fall_time) : "null") << ",\n";
+    j << "  \"sim_time\": " << jsonNumber(t) << ",\n";
+    j << "  \"wall_time\": " << jsonNumber(wall) << ",\n";
+    j << "  \"final_pose\": {\"x\": " << jsonNumber(fin.translation().x()) << ", \"y\": "
+      << jsonNumber(fin.translation().y()) << ", \"z\": " << jsonNumber(fin.translation().z())
+      << ", \"yaw\": " << jsonNumber(yawOf(fin)) << "},\n";
+    j << "  \"max_tilt\": " << jsonNumber(max_tilt) << ",\n";
+    j << "  \"segments\": [\n";
+    for (std::size_t i = 0; i < results.size(); ++i) {
+      const SegmentResult& r = results[i];
+      j << "    {\"index\": " << i << ", \"command\": [" << jsonNumber(r.seg.v.x()) << ", " << jsonNumber(r.seg.v.y())
+        << ", " << jsonNumber(r.seg.v.z()) << "], \"walk\": " << (r.seg.walk ? "true" : "false")
+        << ", \"start\": " << jsonNumber(r.start) << ", \"duration\": " << jsonNumber(r.duration)
+        << ", \"vx\": " << jsonNumber(r.vx) << ", \"vy\": " << jsonNumber(r.vy) << ", \"wz\": " << jsonNumber(r.wz)
+        << ", \"fell\": " << (r.fell ? "true" : "false") << "}" << (i + 1 < results.size() ? "," : "") << "\n";
+    }
+    j << "  ],\n";
+    j << "  \"pushes\": [\n";
+    for (std::size_t i = 0; i < pushes.size(); ++i) {
+      const PushSpec& p = pushes[i];
+      j << "    {\"time\": " << jsonNumber(p.time) << ", \"link\": " << jsonString(p.link) << ", \"impulse\": ["
+        << jsonNumber(p.impulse.x()) << ", " << jsonNumber(p.impulse.y()) << ", " << jsonNumber(p.impulse.z())
+        << "], \"duration\": " << jsonNumber(p.duration) << ", \"applied\": " << (p.done ? "true" : "false")
+        << ", \"applied_at\": " << (p.done ? jsonNumber(p.applied_at) : "null")
+        << ", \"tau\": " << (p.done ? jsonNumber(p.tau) : "null") << "}" << (i + 1 < pushes.size() ? "," : "")
+        << "\n";
+    }
+    j << "  ],\n";
+    j << "  \"obstacles\": [";
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const auto& o = obstacles[i];
+      j << (i ? ", " : "") << "{\"size\": [" << jsonNumber(o.size[0]) << ", " << jsonNumber(o.size[1]) << ", "
+        << jsonNumber(o.size[2]) << "], \"position\": [" << jsonNumber(o.pose[0]) << ", " << jsonNumber(o.pose[1])
+        << ", " << jsonNumber(o.pose[2]) << "]}";
+    }
+    j << "],\n";
+    // Tracking error of the leg joints [rad]: commanded minus measured, all ticks and walking ticks.
+    auto tracking = [&](const char* key, ErrorStats (&e)[2][6], bool last) {
+      j << "  \"" << key << "\": {";
+      bool first = true;
+      for (int s = 0; s < 2; ++s)
+        for (int q = 0; q < 6; ++q) {
+          j << (first ? "" : ", ") << jsonString(std::string(sides[s]) + omni_gait::kLegJointNames[q]) << ": {\"rms\": "
+            << jsonNumber(e[s][q].rms()) << ", \"max\": " << jsonNumber(e[s][q].max_abs) << "}";
+          first = false;
+        }
+      j << "}" << (last ? "" : ",") << "\n";
+    };
+    tracking("tracking_error", err_all, false);
+    tracking("tracking_error_walking", err_walk, true);
+    j << "}\n";
+    std::ofstream f(json_path);
+    if (!f) fail("cannot write '" + json_path + "'");
+    f << j.str();
+  }
+  return fell ? 1 : 0;
 }

@@ -1,0 +1,10 @@
+# The walking issue: the scenario runner (scripts/run_scenario) and its rostests on the shorter
+# scenarios of test/scenarios/ (each run starts its own master, sim_node and gait_node).
+catkin_install_python(PROGRAMS scripts/run_scenario DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+if(CATKIN_ENABLE_TESTING AND TARGET sim_node AND TARGET gait_node)
+  find_package(rostest REQUIRED)
+  file(GLOB _omni_gait_scenario_tests ${PROJECT_SOURCE_DIR}/test/scenarios/*.test)
+  foreach(_t ${_omni_gait_scenario_tests})
+    add_rostest(${_t} DEPENDENCIES sim_node gait_node)
+  endforeach()
+endif()

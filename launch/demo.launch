@@ -1,0 +1,41 @@
+<?xml version="1.0"?>
+<!-- The demo: the simulated robot walks a scripted tour (forward, sideways, turning, a curve, stop),
+     headless, lock-stepped and faster than real time, and ends with a summary table.
+       roslaunch omni_gait demo.launch [gui:=true] [tour:=FILE.yaml] [config:=GAIT.yaml] [report:=FILE.json]
+     The tour is run by scripts/run_scenario ~attach mode on the nodes started here: gait_node's
+     joint_targets go to the runner (gait_joint_targets), which relays them to sim_node tick by tick
+     (see run_scenario's header for why that makes the run deterministic). When the tour ends the
+     runner exits and takes the launch down. gui:=true adds RViz (the rviz package must be installed). -->
+<launch>
+  <arg name="gui" default="false" doc="start RViz"/>
+  <arg name="tour" default="$(find omni_gait)/test/scenarios/demo_tour.yaml" doc="scenario (commands and pushes only)"/>
+  <arg name="config" default="$(find omni_gait)/config/nimbro_op_sim.yaml" doc="gait parameters"/>
+  <arg name="report" default="/tmp/omni_gait_demo_tour.json" doc="JSON report of the tour"/>
+  <arg name="trajectory" default="/tmp/omni_gait_demo_tour.csv" doc="the trunk's path, CSV t,x,y,z,yaw,tilt"/>
+
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="$(find omni_gait)/urdf/omni_gait.urdf"/>
+
+  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log">
+    <param name="lockstep" value="true"/>
+    <param name="real_time_factor" value="0.0"/>
+    <param name="lockstep_timeout" value="30.0"/>
+    <param name="lockstep_start_timeout" value="120.0"/>
+    <param name="control_period" value="0.01"/>
+  </node>
+
+  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
+    <remap from="joint_targets" to="gait_joint_targets"/>
+    <rosparam command="load" file="$(arg config)"/>
+    <param name="cmd_timeout" value="3600.0"/>   <!-- the runner sends each command once -->
+  </node>
+
+  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
+    <param name="publish_frequency" value="100"/>
+  </node>
+
+  <node if="$(arg gui)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_gait)/rviz/omni_gait.rviz"/>
+
+  <node pkg="omni_gait" type="run_scenario" name="tour" output="screen" required="true"
+        args="$(arg tour) --attach --report $(arg report) --trajectory $(arg trajectory)"/>
+</launch>

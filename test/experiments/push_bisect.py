@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Largest push survived while walking in place, per direction and push phase (walk_probe, open loop).
+
+The robot steps in place (segment 0,0,0) from t = 0; at t_push an impulse I (world frame, N s) hits
+base_link's centre of mass over --duration s; the run goes on for --after s. "Survived" = the
+simulator's fall flag (tilt > 60 deg or base below half its standing height) stays off.
+For each direction and push time the largest survived I is found by bisection on [0, --max] down to
+--resolution (assumes survival is monotone in I below the threshold; --check scans below it).
+
+  /usr/bin/python3 test/experiments/push_bisect.py [--preset stiff] [--param C17=0.05]... [--phases 6]
+"""
+import argparse
+import json
+import sys
+
+import probe
+
+DIRS = {"forward": (1, 0, 0), "backward": (-1, 0, 0), "left": (0, 1, 0), "right": (0, -1, 0)}
+
+
+def survives(impulse, direction, t_push, a, cfg_args):
+    ix, iy, iz = (impulse * c for c in DIRS[direction])
+    args = ["--segment", "0,0,0,%g" % (t_push + a.after),
+            "--push", "%g,base_link,%g,%g,%g,%g" % (t_push, ix, iy, iz, a.duration)] + cfg_args
+    r = probe.run(args)
+    return not r["fell"], r
+
+
+def bisect(direction, t_push, a, cfg_args):
+    lo, hi = 0.0, a.max
+    ok, _ = survives(hi, direction, t_push, a, cfg_args)
+    if ok:
+        return hi, None
+    while hi - lo > a.resolution + 1e-9:
+        mid = round((lo + hi) / 2 / a.resolution) * a.resolution
+        if mid <= lo or mid >= hi:
+            mid = lo + a.resolution
+        ok, _ = survives(mid, direction, t_push, a, cfg_args)
+        if ok:
+            lo = mid
+        else:
+            hi = mid
+    return lo, hi
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--preset", default="")
+    ap.add_argument("--param", action="append", default=[])
+    ap.add_argument("--dirs", default="forward,backward,left,right")
+    ap.add_argument("--t0", type=float, default=4.0, help="first push time [s]")
+    ap.add_argument("--phases", type=int, default=6, help="push times spread over one gait cycle")
+    ap.add_argument("--cycle", type=float, default=0.8333, help="gait cycle [s] (2 pi / C25 x 10 ms)")
+    ap.add_argument("--duration", type=float, default=0.05)
+    ap.add_argument("--after", type=float, default=5.0)
+    ap.add_argument("--max", type=float, default=6.0)
+    ap.add_argument("--resolution", type=float, default=0.1)
+    ap.add_argument("--only-max", action="store_true", help="only test --max in each case: survived or not")
+    ap.add_argument("--json", default="")
+    a = ap.parse_args()
+    cfg_args = (["--preset", a.preset] if a.preset else []) + sum((["--param", p] for p in a.param), [])
+    times = [round(a.t0 + k * a.cycle / a.phases, 3) for k in range(a.phases)]
+    results = {}
+    if a.only_max:
+        n = ok_n = 0
+        fails = []
+        for d in a.dirs.split(","):
+            for tp in times:
+                ok, r = survives(a.max, d, tp, a, cfg_args)
+                n += 1
+                ok_n += ok
+                if not ok:
+                    fails.append("%s@%.3f(tau %+.2f)" % (d, tp, r["pushes"][0]["tau"]))
+        print("%s: %.2f N s survived in %d of %d cases; falls: %s" % (" ".join(cfg_args) or "(config)", a.max, ok_n, n,
+                                                                  " ".join(fails) or "none"), flush=True)
+        return 0
+    for d in a.dirs.split(","):
+        results[d] = []
+        for tp in times:
+            lo, hi = bisect(d, tp, a, cfg_args)
+            _, r = survives(lo, d, tp, a, cfg_args)
+            tau = r["pushes"][0]["tau"]
+            results[d].append({"t_push": tp, "tau": tau, "survived": lo, "fell_at": hi})
+            print("%-8s t_push %.3f s  tau %+.3f  survived %.2f N s  falls at %s" %
+                  (d, tp, tau, lo, "%.2f" % hi if hi is not None else ">max"), flush=True)
+        s = [x["survived"] for x in results[d]]
+        print("%-8s min %.2f  max %.2f N s" % (d, min(s), max(s)), flush=True)
+    example = probe.shell(["--segment", "0,0,0,%g" % (times[0] + a.after),
+                           "--push", "%g,base_link,IX,IY,IZ,%g" % (times[0], a.duration)] + cfg_args)
+    print("command per run:", example)
+    if a.json:
+        with open(a.json, "w") as f:
+            json.dump({"args": vars(a), "command": example, "results": results}, f, indent=1)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

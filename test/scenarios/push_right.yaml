@@ -1,0 +1,8 @@
+# Walking in place; at 4 s a right push of 1.5 N s on the trunk (goal: 1.5 N s in each direction).
+# Impulse in the world frame (the robot faces +x): [0, -1.5, 0].
+duration: 8.0
+commands:
+  - {at: 0.0, walk_in_place: true}
+pushes:
+  - {at: 4.0, link: base_link, impulse: [0, -1.5, 0]}
+report: /tmp/omni_gait_scenarios/push_right.json

@@ -1,0 +1,209 @@
+#!/usr/bin/env python3
+"""Rostests of the scenario runner (scripts/run_scenario), on the shorter scenarios of this folder.
+
+    test_scenarios.py walk          forward, backward, sideways both ways, turning both ways: no fall,
+                                    the commanded direction at >= 70 % of the commanded speed
+    test_scenarios.py determinism   one scenario with command changes and a push, twice at the same
+                                    time (each run has its own master): identical reports
+    test_scenarios.py malformed     bad scenarios: exit status 2, one error line naming the field,
+                                    nothing started
+
+Each run_scenario starts its own ROS master on a free port; rostest's master is not used.
+"""
+import copy
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+PKG = os.path.dirname(os.path.dirname(HERE))
+RUNNER = os.path.join(PKG, 'scripts', 'run_scenario')
+SHORT = 6.5          # simulated seconds of each walking scenario in the test: 2 s in place, 4.5 s walking
+MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part of the segment
+# Speed at gait velocity 1 (walk_probe, README) over max_velocity (config/nimbro_op_sim.yaml): the
+# command's calibrated speed is commanded x this. gait_node has one max_velocity/x for both
+# directions, and backward reaches 0.237 m/s at V~x = -1 against 0.331 forward.
+CALIBRATED = {'forward': 0.331 / 0.33, 'backward': 0.237 / 0.33, 'left': 0.215 / 0.21,
+              'right': 0.214 / 0.21, 'turn_left': 0.767 / 0.76, 'turn_right': 0.765 / 0.76}
+# Wall-clock figures differ from run to run; everything else in the report must not.
+WALL_KEYS = ('wall_time', 'real_time_factor', 'startup_time')
+
+
+def run(scenario, report, *extra, timeout=150.0):
+    env = dict(os.environ)
+    env['PATH'] = '/usr/bin:' + env.get('PATH', '')
+    t0 = time.time()
+    p = subprocess.run([sys.executable, RUNNER, scenario, '--report', report, '--quiet'] + list(extra),
+                       stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True,
+                       env=env, timeout=timeout)
+    return p, time.time() - t0
+
+
+class Walk(unittest.TestCase):
+    CASES = [  # scenario, axis, commanded value in the scenario
+        ('forward', 'vx', 0.25), ('backward', 'vx', -0.12), ('left', 'vy', 0.08),
+        ('right', 'vy', -0.08), ('turn_left', 'wz', 0.5), ('turn_right', 'wz', -0.5)]
+
+    def check(self, name, axis, commanded):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_walk_')
+        report = os.path.join(tmp, name + '.json')
+        p, wall = run(os.path.join(HERE, name + '.yaml'), report, '--duration', str(SHORT))
+        self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+        with open(report) as f:
+            r = json.load(f)
+        self.assertEqual(len(r['segments']), 2)
+        self.assertTrue(r['segments'][0]['command']['walk_in_place'])
+        seg = r['segments'][1]
+        expected = commanded * min(1.0, CALIBRATED[name])
+        print('%s: %s commanded %.3f, calibrated %.3f, steady %.3f, mean %.3f, fell %s, %.1f s sim in %.1f s '
+              'wall (%.1f s total)' % (name, axis, commanded, expected, seg['steady'][axis], seg['achieved'][axis],
+                                      r['fell'], r['sim_time'], r['wall_time'], wall))
+        self.assertFalse(r['fell'], '%s: fell at %s s' % (name, r['fall_time']))
+        self.assertAlmostEqual(r['sim_time'], SHORT, places=6)
+        self.assertEqual(seg['command'][axis], commanded)
+        self.assertGreaterEqual(seg['steady'][axis] / expected, MIN_RATIO,
+                                '%s: steady %s %.3f is below %.0f %% of the calibrated %.3f' % (
+                                    name, axis, seg['steady'][axis], 100 * MIN_RATIO, expected))
+        self.assertGreaterEqual(seg['achieved'][axis] / expected, 0.5)  # the whole segment, start included
+        self.assertTrue(r['ticks_consecutive'])
+        self.assertLess(r['wall_time'], r['sim_time'], 'not faster than real time')
+
+    def test_forward(self):
+        self.check(*self.CASES[0])
+
+    def test_backward(self):
+        self.check(*self.CASES[1])
+
+    def test_left(self):
+        self.check(*self.CASES[2])
+
+    def test_right(self):
+        self.check(*self.CASES[3])
+
+    def test_turn_left(self):
+        self.check(*self.CASES[4])
+
+    def test_turn_right(self):
+        self.check(*self.CASES[5])
+
+
+class Determinism(unittest.TestCase):
+    def test_same_report_twice_in_parallel(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_det_')
+        scenario = os.path.join(HERE, 'determinism.yaml')
+        env = dict(os.environ)
+        env['PATH'] = '/usr/bin:' + env.get('PATH', '')
+        procs, reports = [], []
+        for i in range(2):  # at the same time: different masters, the same result
+            reports.append(os.path.join(tmp, 'run%d.json' % i))
+            procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'],
+                                          stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                          universal_newlines=True, env=env))
+        for p in procs:
+            out, err = p.communicate(timeout=200)
+            self.assertEqual(p.returncode, 0, 'run_scenario failed:\n%s\n%s' % (out, err))
+        rs = []
+        for path in reports:
+            with open(path) as f:
+                r = json.load(f)
+            for k in WALL_KEYS:
+                r.pop(k)
+            rs.append(r)
+        self.assertEqual(len(rs[0]['pushes']), 1)
+        self.assertTrue(rs[0]['pushes'][0]['success'])
+        self.assertEqual(len(rs[0]['segments']), 4)
+        self.assertTrue(rs[0]['ticks_consecutive'])
+        print('final poses: %s | %s' % (rs[0]['final_pose'], rs[1]['final_pose']))
+        self.assertEqual(rs[0], rs[1], 'two runs of the same scenario differ')
+
+
+GOOD = {'duration': 2.0, 'commands': [{'at': 0.0, 'vx': 0.1}],
+        'pushes': [{'at': 1.0, 'link': 'base_link', 'impulse': [0.0, 1.0, 0.0]}]}
+
+
+class Malformed(unittest.TestCase):
+    def bad(self, mutate, field):
+        import yaml
+        s = copy.deepcopy(GOOD)
+        mutate(s)
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
+        path = os.path.join(tmp, 'bad.yaml')
+        with open(path, 'w') as f:
+            if isinstance(s, str):
+                f.write(s)
+            else:
+                yaml.safe_dump(s, f)
+        p, wall = run(path, os.path.join(tmp, 'r.json'), timeout=30.0)
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        self.assertEqual(p.returncode, 2, 'exit status %d for %s:\n%s' % (p.returncode, field, p.stderr))
+        self.assertEqual(len(lines), 1, 'not one error line: %r' % lines)
+        self.assertIn(field, lines[0])
+        self.assertEqual(p.stdout, '', 'something was started: %r' % p.stdout)
+        self.assertFalse(os.path.exists(os.path.join(tmp, 'r.json')))
+        self.assertLess(wall, 10.0)
+        print('%s -> %s' % (field, lines[0]))
+
+    def test_unknown_top_field(self):
+        self.bad(lambda s: s.update(speed=1.0), 'speed')
+
+    def test_missing_duration(self):
+        self.bad(lambda s: s.pop('duration'), 'duration')
+
+    def test_wrong_type(self):
+        self.bad(lambda s: s['commands'][0].update(vx='fast'), 'commands[0].vx')
+
+    def test_bool_is_not_a_number(self):
+        self.bad(lambda s: s.update(duration=True), 'duration')
+
+    def test_negative_time(self):
+        self.bad(lambda s: s['commands'][0].update(at=-1.0), 'commands[0].at')
+
+    def test_negative_duration(self):
+        self.bad(lambda s: s.update(duration=-3.0), 'duration')
+
+    def test_time_after_end(self):
+        self.bad(lambda s: s['pushes'][0].update(at=5.0), 'pushes[0].at')
+
+    def test_times_not_increasing(self):
+        self.bad(lambda s: s['commands'].append({'at': 0.0, 'vy': 0.1}), 'commands[1].at')
+
+    def test_unknown_command_field(self):
+        self.bad(lambda s: s['commands'][0].update(vz=0.1), 'vz')
+
+    def test_unknown_link(self):
+        self.bad(lambda s: s['pushes'][0].update(link='tail'), 'pushes[0].link')
+
+    def test_impulse_not_a_vector(self):
+        self.bad(lambda s: s['pushes'][0].update(impulse=[1.0, 2.0]), 'pushes[0].impulse')
+
+    def test_unknown_gait_param(self):
+        self.bad(lambda s: s.update(gait_params={'C99': 1.0}), 'C99')
+
+    def test_unknown_servo_key(self):
+        self.bad(lambda s: s.update(servo={'slope': 4}), 'slope')
+
+    def test_obstacle_without_size(self):
+        self.bad(lambda s: s.update(world={'obstacles': [{'position': [0, 0, 0]}]}), 'world.obstacles[0].size')
+
+    def test_walk_in_place_not_bool(self):
+        self.bad(lambda s: s['commands'][0].update(walk_in_place='yes', vx=0.0), 'commands[0].walk_in_place')
+
+    def test_not_yaml(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
+        path = os.path.join(tmp, 'bad.yaml')
+        with open(path, 'w') as f:
+            f.write('duration: [1, 2\n')
+        p, _ = run(path, os.path.join(tmp, 'r.json'), timeout=30.0)
+        self.assertEqual(p.returncode, 2)
+        self.assertEqual(len([l for l in p.stderr.splitlines() if l.strip()]), 1, p.stderr)
+
+
+if __name__ == '__main__':
+    import rostest
+    which = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('-') else 'walk'
+    cls = {'walk': Walk, 'determinism': Determinism, 'malformed': Malformed}[which]
+    rostest.rosrun('omni_gait', 'scenario_' + which, cls, sys.argv)
