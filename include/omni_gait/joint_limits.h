@@ -1,4 +1,4 @@
-// Per-joint limits, enforced after the Leg and Arm Interfaces (Sec. III-A: "Joint angle
+// Per-joint limits, enforced by the engine after the Leg and Arm Interfaces (Sec. III-A: "Joint angle
 // limitations are enforced on a deeper level on a single joint basis"). Real-time safe.
 #pragma once
 
@@ -24,16 +24,6 @@ struct JointLimits {
   std::array<std::array<JointLimit, LegJoints::kSize>, 2> legs{};
   std::array<std::array<JointLimit, ArmJoints::kSize>, 2> arms{};
 };
-
-/// Clamps `target` into [lower, upper], then moves at most velocity * dt from `previous` [rad].
-inline double applyLimit(const JointLimit& l, double target, double previous, double dt) {
-  double q = std::clamp(target, l.lower, l.upper);
-  if (std::isfinite(l.velocity)) {
-    const double step = l.velocity * dt;
-    q = std::clamp(q, previous - step, previous + step);
-  }
-  return q;
-}
 
 /// True when the lower bound is not above the upper and the speed limit is positive.
 inline bool isValid(const JointLimit& l) {
