@@ -55,14 +55,28 @@ struct ControlState {
   double tau = 0.0;                             ///< motion phase [rad], in [-pi, pi)
 };
 
+/// The Control Interface tick after the bound (20): slew V towards `bounded` (21)-(23), then
+/// advance the phase with the new V (24) and wrap it (25) [departs: wrap at tau >= pi].
+/// `trapezoid` (beyond the paper, for rate independence): integrate (24) over the tick with the
+/// mean of the phase steps at the old and the new V, exact for the linear slew. Writes the phase
+/// advance [rad] to `*advance`.
+inline ControlState advanceControl(const ControlState& s, const Eigen::Vector3d& bounded,
+                                   const GaitConfig& c, double scale, bool trapezoid,
+                                   double* advance) {
+  ControlState n;
+  n.V = slewVelocity(s.V, bounded, c, scale);
+  *advance = trapezoid ? 0.5 * (phaseStep(c, s.V, scale) + phaseStep(c, n.V, scale))
+                       : phaseStep(c, n.V, scale);
+  n.tau = wrapPhase(s.tau + *advance);
+  return n;
+}
+
 /// One Control Interface tick in the paper's order: bound (20), slew (21)-(23), then advance the
 /// phase with the new V (24) and wrap it (25) [departs: wrap at tau >= pi].
 inline ControlState controlStep(const ControlState& s, const Eigen::Vector3d& target,
                                 const GaitConfig& c, double scale) {
-  ControlState n;
-  n.V = slewVelocity(s.V, boundVelocity(target, c.C21), c, scale);
-  n.tau = wrapPhase(s.tau + phaseStep(c, n.V, scale));
-  return n;
+  double advance = 0.0;
+  return advanceControl(s, boundVelocity(target, c.C21), c, scale, false, &advance);
 }
 
 }  // namespace omni_gait

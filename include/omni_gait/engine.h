@@ -256,16 +256,10 @@ class GaitEngine {
       const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : bounded_target_;
       const double tau_before = control_.tau;
       const Eigen::Vector3d V_before = control_.V;
-      control_.V = slewVelocity(V_before, target, c, scale);  // (21)-(23)
-      double advance;
-      if (options_.pure) {
-        advance = phaseStep(c, control_.V, scale);  // (24) as printed
-      } else {
-        // Eq. (24) integrated over the tick with the trapezoid rule: exact for the linear slew of
-        // (21)-(23), so the phase in seconds does not depend on the control rate.
-        advance = 0.5 * (phaseStep(c, V_before, scale) + phaseStep(c, control_.V, scale));
-      }
-      control_.tau = wrapPhase(control_.tau + advance);  // (25)
+      // (21)-(25); outside pure mode (24) is integrated with the trapezoid rule, so the phase in
+      // seconds does not depend on the control rate.
+      double advance = 0.0;
+      control_ = advanceControl(control_, target, c, scale, !options_.pure, &advance);
       // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
       double past_exchange = -1.0;
       if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
