@@ -33,6 +33,12 @@ target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_D
 
 # One file per part of the project, each owned by its issue.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
+# The gait node's URDF loader (no ROS; leg joints, signs, limits, leg lengths), shared by gait_node
+# and walk_probe.
+add_library(omni_gait_urdf STATIC src/node/urdf_robot.cpp)
+target_include_directories(omni_gait_urdf PUBLIC include src ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(omni_gait_urdf PUBLIC omni_gait_engine ${URDFDOM_LIBRARIES})
+target_link_directories(omni_gait_urdf PUBLIC ${URDFDOM_LIBRARY_DIRS})
 option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator" ON)
 option(OMNI_GAIT_BUILD_NODE "Build the gait node" ON)
 if(OMNI_GAIT_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/sim.cmake)

@@ -2,6 +2,7 @@
 //
 //   gait_pattern [--config FILE] [--gait-velocity vx,vy,vphi] [--ticks N] [--dt S] [--pure]
 //                [--stop-at K]
+//   gait_pattern --param-ranges
 //
 // Bad options or a bad config file: one line on stderr naming the problem, exit status 2, no CSV.
 #include <algorithm>
@@ -31,7 +32,22 @@ constexpr const char* kUsage =
     "                       (21)-(23), advances and wraps tau (24)-(25), then evaluates the pattern;\n"
     "                       the row of tick k is the state after k + 1 such updates.\n"
     "  --stop-at K          (not with --pure) from tick K on, ask the engine to stop\n"
+    "  --param-ranges       print the engine's validated range of every gait parameter as CSV\n"
+    "                       (name,lo,hi,lo_open,hi_open,default,unit; relations between parameters\n"
+    "                       are checked when a config is loaded) and exit\n"
     "Without --pure the engine starts from the halt pose at tick 0 and walks (start blending).\n";
+
+/// The fixed validated range of every gait parameter (config_validation.h), for tools such as
+/// tune_gait that check search bounds against the engine itself.
+void printParamRanges() {
+  const omni_gait::GaitConfig defaults;
+  std::printf("name,lo,hi,lo_open,hi_open,default,unit\n");
+  for (const omni_gait::ParamInfo& p : omni_gait::gaitParams()) {
+    const omni_gait::ParamRange r = omni_gait::gaitParamRange(p.name);
+    std::printf("%s,%.17g,%.17g,%d,%d,%.17g,%s\n", p.name, r.lo, r.hi, r.lo_open ? 1 : 0, r.hi_open ? 1 : 0,
+                defaults.*(p.member), p.unit);
+  }
+}
 
 [[noreturn]] void fail(const std::string& msg) {
   std::fprintf(stderr, "gait_pattern: error: %s\n", msg.c_str());
@@ -116,6 +132,9 @@ int main(int argc, char** argv) {
     } else if (arg == "--dt") {
       const std::string v = value("--dt");
       if (!parseDouble(v, &dt) || !std::isfinite(dt) || !(dt > 0.0) || dt > 1.0) fail("--dt must be a number of seconds in (0, 1], got '" + v + "'");
+    } else if (arg == "--param-ranges") {
+      printParamRanges();
+      return 0;
     } else if (arg == "--pure") {
       pure = true;
     } else if (arg == "--stop-at") {

@@ -59,6 +59,7 @@
 #include <string>
 #include <vector>
 
+#include "node/urdf_robot.h"
 #include "omni_gait/engine.h"
 #include "sim_config.h"
 #include "simulator.h"
@@ -278,8 +279,17 @@ int main(int argc, char** argv) {
   for (const auto& o : obstacles) sim_cfg.obstacles.push_back(o);
 
   // Start standing in the gait's halt pose.
+  // The engine as gait_node sets it up from the same URDF: leg lengths, joint limits, joint signs.
+  const std::string urdf_xml = readFile(urdf_path);
+  omni_gait::node::RobotModel robot;
+  {
+    std::vector<std::string> notes;
+    if (!omni_gait::node::parseRobot(urdf_xml, {}, &robot, &err, &notes)) fail(urdf_path + ": " + err);
+  }
   omni_gait::EngineOptions opt;
   opt.arms = arms;
+  opt.geometry = robot.geometry;
+  opt.limits = robot.limits;
   std::unique_ptr<omni_gait::GaitEngine> engine_ptr;
   omni_gait::GaitConfig no_lift = gait;
   no_lift.C6 = no_lift.C7 = no_lift.C8 = no_lift.C9 = 0.0;
@@ -301,16 +311,25 @@ int main(int argc, char** argv) {
   const char* sides[2] = {"right_", "left_"};
   for (int s = 0; s < 2; ++s) {
     for (int j = 0; j < omni_gait::LegJoints::kSize; ++j)
-      sim_cfg.start_positions[std::string(sides[s]) + omni_gait::kLegJointNames[j]] = out.legs[s][j];
+      sim_cfg.start_positions[robot.legs[s][j].name] = robot.legs[s][j].sign * out.legs[s][j];
     for (int j = 0; j < omni_gait::ArmJoints::kSize; ++j)
-      sim_cfg.start_positions[std::string(sides[s]) + omni_gait::kArmJointNames[j]] = out.arms[s][j];
+      if (robot.arms[s][j].present)
+        sim_cfg.start_positions[robot.arms[s][j].name] = robot.arms[s][j].sign * out.arms[s][j];
   }
-  auto sim = omni_gait_sim::Simulator::create(readFile(urdf_path), sim_cfg, servo_cfg, &err);
+  auto sim = omni_gait_sim::Simulator::create(urdf_xml, sim_cfg, servo_cfg, &err);
   if (!sim) fail(err);
+  // Simulator joint index and sign (URDF axis against the engine's) per engine joint.
   int leg_idx[2][6], arm_idx[2][3];
+  double leg_sign[2][6], arm_sign[2][3];
   for (int s = 0; s < 2; ++s) {
-    for (int j = 0; j < 6; ++j) leg_idx[s][j] = sim->jointIndex(std::string(sides[s]) + omni_gait::kLegJointNames[j]);
-    for (int j = 0; j < 3; ++j) arm_idx[s][j] = sim->jointIndex(std::string(sides[s]) + omni_gait::kArmJointNames[j]);
+    for (int j = 0; j < 6; ++j) {
+      leg_idx[s][j] = sim->jointIndex(robot.legs[s][j].name);
+      leg_sign[s][j] = robot.legs[s][j].sign;
+    }
+    for (int j = 0; j < 3; ++j) {
+      arm_idx[s][j] = robot.arms[s][j].present ? sim->jointIndex(robot.arms[s][j].name) : -1;
+      arm_sign[s][j] = robot.arms[s][j].sign;
+    }
   }
   const int steps_per_tick = std::max(1, static_cast<int>(std::lround(1.0 / rate / sim->dt())));
   const double tick = steps_per_tick * sim->dt();
@@ -373,8 +392,8 @@ int main(int argc, char** argv) {
       }
       last_state = out.state;
       for (int s = 0; s < 2; ++s) {
-        for (int j = 0; j < 6; ++j) if (leg_idx[s][j] >= 0) sim->setTarget(leg_idx[s][j], out.legs[s][j]);
-        for (int j = 0; j < 3; ++j) if (arm_idx[s][j] >= 0) sim->setTarget(arm_idx[s][j], out.arms[s][j]);
+        for (int j = 0; j < 6; ++j) if (leg_idx[s][j] >= 0) sim->setTarget(leg_idx[s][j], leg_sign[s][j] * out.legs[s][j]);
+        for (int j = 0; j < 3; ++j) if (arm_idx[s][j] >= 0) sim->setTarget(arm_idx[s][j], arm_sign[s][j] * out.arms[s][j]);
       }
       for (int i = 0; i < steps_per_tick; ++i) sim->step();
       t += tick;
@@ -383,7 +402,7 @@ int main(int argc, char** argv) {
       for (int s = 0; s < 2; ++s)
         for (int j = 0; j < 6; ++j) {
           if (leg_idx[s][j] < 0) continue;
-          const double e = out.legs[s][j] - st.position[leg_idx[s][j]];
+          const double e = out.legs[s][j] - leg_sign[s][j] * st.position[leg_idx[s][j]];
           err_all[s][j].add(e);
           if (full_walk) err_walk[s][j].add(e);
         }
@@ -405,10 +424,10 @@ int main(int argc, char** argv) {
                      "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,"
                      "%d,%.4f,%.5f,%.5f,%.4f,%.4f,%.4f,%d,%.5f,%.5f,%.5f,%.5f,%zu\n",
                      t, p.x(), p.y(), p.z(), yaw, tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(),
-                     out.legs[0].hip_pitch, st.position[leg_idx[0][2]], out.legs[0].knee,
-                     st.position[leg_idx[0][3]], static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
+                     out.legs[0].hip_pitch, leg_sign[0][2] * st.position[leg_idx[0][2]], out.legs[0].knee,
+                     leg_sign[0][3] * st.position[leg_idx[0][3]], static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
                      vh.y(), st.base_angular_velocity.z(), in.walk ? 1 : 0, out.legs[0].ankle_pitch,
-                     st.position[leg_idx[0][4]], out.legs[0].hip_roll, st.position[leg_idx[0][1]], k);
+                     leg_sign[0][4] * st.position[leg_idx[0][4]], out.legs[0].hip_roll, leg_sign[0][1] * st.position[leg_idx[0][1]], k);
       }
       if (st.fallen) {
         fell = true;

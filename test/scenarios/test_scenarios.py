@@ -7,6 +7,8 @@
                                     time (each run has its own master): identical reports
     test_scenarios.py malformed     bad scenarios: exit status 2, one error line naming the field,
                                     nothing started
+    test_scenarios.py backends      one scenario (command changes, a push, a stop) through ROS and
+                                    with --in-process (walk_probe): the same motion
 
 Each run_scenario starts its own ROS master on a free port; rostest's master is not used.
 """
@@ -121,6 +123,46 @@ class Determinism(unittest.TestCase):
         self.assertEqual(rs[0], rs[1], 'two runs of the same scenario differ')
 
 
+class Backends(unittest.TestCase):
+    """run_scenario --in-process (walk_probe, what tune_gait searches with) against the ROS nodes: the
+    same schedule, URDF, limits and servo model give the same motion (a few physics-step differences
+    in how sim_node and walk_probe order a push; measured 1e-6 m before the push, < 2 mm after)."""
+
+    def test_in_process_matches_ros(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_backends_')
+        scenario = os.path.join(HERE, 'determinism.yaml')
+        reps = {}
+        for name, extra in (('ros', []), ('in-process', ['--in-process'])):
+            path = os.path.join(tmp, name + '.json')
+            p, _ = run(scenario, path, *extra, timeout=200.0)
+            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+            with open(path) as f:
+                reps[name] = json.load(f)
+        a, b = reps['ros'], reps['in-process']
+        self.assertEqual((a['backend'], b['backend']), ('ros', 'in-process'))
+        print('final pose ros %s | in-process %s' % (a['final_pose'], b['final_pose']))
+        self.assertEqual(a['fell'], b['fell'])
+        self.assertEqual(a['sim_time'], b['sim_time'])
+        for k in ('x', 'y'):
+            self.assertAlmostEqual(a['final_pose'][k], b['final_pose'][k], delta=0.005, msg=k)
+        self.assertAlmostEqual(a['final_pose']['yaw'], b['final_pose']['yaw'], delta=0.01)
+        self.assertAlmostEqual(a['max_tilt'], b['max_tilt'], delta=0.005)
+        self.assertEqual(len(a['segments']), len(b['segments']))
+        for sa, sb in zip(a['segments'], b['segments']):
+            self.assertEqual(sa['command'], sb['command'])
+            self.assertEqual(sa['start'], sb['start'])
+            for k in ('vx', 'vy', 'wz'):
+                self.assertAlmostEqual(sa['achieved'][k], sb['achieved'][k], delta=0.005,
+                                       msg='segment %d %s' % (sa['index'], k))
+        # Before the push (segments 0 and 1) the two are the same to the report's rounding.
+        for sa, sb in zip(a['segments'][:2], b['segments'][:2]):
+            for k in ('vx', 'vy', 'wz'):
+                self.assertAlmostEqual(sa['achieved'][k], sb['achieved'][k], delta=1e-5)
+        self.assertEqual(a['segments'][-1]['halted_at'] is None, b['segments'][-1]['halted_at'] is None)
+        self.assertAlmostEqual(a['tracking']['rms'], b['tracking']['rms'], delta=0.002)
+        self.assertEqual([p['applied_at'] for p in a['pushes']], [p['applied_at'] for p in b['pushes']])
+
+
 GOOD = {'duration': 2.0, 'commands': [{'at': 0.0, 'vx': 0.1}],
         'pushes': [{'at': 1.0, 'link': 'base_link', 'impulse': [0.0, 1.0, 0.0]}]}
 
@@ -205,5 +247,5 @@ class Malformed(unittest.TestCase):
 if __name__ == '__main__':
     import rostest
     which = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('-') else 'walk'
-    cls = {'walk': Walk, 'determinism': Determinism, 'malformed': Malformed}[which]
+    cls = {'walk': Walk, 'determinism': Determinism, 'malformed': Malformed, 'backends': Backends}[which]
     rostest.rosrun('omni_gait', 'scenario_' + which, cls, sys.argv)

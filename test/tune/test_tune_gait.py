@@ -1,0 +1,308 @@
+#!/usr/bin/env python3
+"""Tests of tune_gait (scripts/tune_gait), small searches on short scenarios (in-process backend).
+
+    test_tune_gait.py search      a deliberately bad start config (Table I's step height C8 = 0.3,
+                                  which falls) is improved by a 6-trial search; outputs; failed trials
+    test_tune_gait.py resume      a search interrupted like Ctrl-C keeps its trials and finishes when
+                                  run again; the interrupted trial is run again; trial determinism
+    test_tune_gait.py spec        malformed specs: exit status 2, one line naming the field, nothing run
+"""
+import csv
+import importlib.machinery
+import importlib.util
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+import unittest
+
+import yaml
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+PKG = os.path.dirname(os.path.dirname(HERE))
+TUNE = os.path.join(PKG, 'scripts', 'tune_gait')
+START = os.path.join(PKG, 'config', 'nimbro_op_sim_hand.yaml')
+
+
+def env():
+    e = dict(os.environ)
+    e['PATH'] = '/usr/bin:' + e.get('PATH', '')
+    return e
+
+
+def write(path, data):
+    with open(path, 'w') as f:
+        if isinstance(data, str):
+            f.write(data)
+        else:
+            yaml.safe_dump(data, f)
+    return path
+
+
+def scenario(tmp, duration=5.0):
+    return write(os.path.join(tmp, 'fwd.yaml'), {
+        'duration': duration, 'commands': [{'at': 0.0, 'walk_in_place': True}, {'at': 1.5, 'vx': 0.2}]})
+
+
+def bad_start(tmp):
+    """The shipped start config with Table I's step height: falls within 2 s."""
+    with open(START) as f:
+        cfg = yaml.safe_load(f)
+    cfg['C8'] = 0.3
+    cfg['C9'] = 0.12
+    return write(os.path.join(tmp, 'bad_start.yaml'), cfg)
+
+
+def run(spec, *extra, timeout=600.0):
+    t0 = time.time()
+    p = subprocess.run([sys.executable, TUNE, spec] + list(extra), stdout=subprocess.PIPE,
+                       stderr=subprocess.PIPE, universal_newlines=True, env=env(), timeout=timeout)
+    return p, time.time() - t0
+
+
+def load_tune():
+    loader = importlib.machinery.SourceFileLoader('tune_gait_under_test', TUNE)
+    spec = importlib.util.spec_from_loader('tune_gait_under_test', loader)
+    mod = importlib.util.module_from_spec(spec)
+    loader.exec_module(mod)
+    return mod
+
+
+def study_trials(db, name):
+    import optuna
+    optuna.logging.set_verbosity(optuna.logging.WARNING)
+    return optuna.load_study(study_name=name, storage='sqlite:///' + db).get_trials()
+
+
+class Search(unittest.TestCase):
+    def test_improves_a_bad_start_config(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_')
+        spec = write(os.path.join(tmp, 'spec.yaml'), {
+            'study': 'improve', 'storage': 'improve.db', 'start_config': bad_start(tmp),
+            'parameters': {'C8': {'low': 0.06, 'high': 0.3, 'why': 'step height'}},
+            'scenarios': [{'file': scenario(tmp)}], 'trials': 6, 'workers': 2, 'seed': 3,
+            'verify': 'none', 'output': 'out'})
+        p, wall = run(spec)
+        print(p.stdout)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(tmp, 'out', 'summary.json')) as f:
+            s = json.load(f)
+        start, best = s['start'], s['best']
+        print('start C8 %.3f score %.3f fell %s | best C8 %.3f score %.3f (%.1f s wall)' % (
+            start['params']['C8'], start['score'], start['scenarios']['fwd']['fell'], best['params']['C8'],
+            best['score'], wall))
+        self.assertEqual(start['number'], 0)
+        self.assertEqual(start['params'], {'C8': 0.3})
+        self.assertTrue(start['scenarios']['fwd']['fell'], 'the bad start config should fall')
+        self.assertTrue(best['feasible'])
+        self.assertFalse(best['scenarios']['fwd']['fell'])
+        self.assertGreater(best['score'], start['score'] + 1.0)
+        self.assertGreater(best['scenarios']['fwd']['speed_ratio'], 0.5)
+        # Two workers may both start the last trial: 6, or 7 when they finished at the same moment.
+        self.assertIn(s['trials_complete'], (6, 7))
+        # Progress lines: one per trial with the best so far and the time left.
+        lines = [l for l in p.stdout.splitlines() if re.match(r'tune_gait: trial +\d+ ', l)]
+        self.assertEqual(len(lines), s['trials_complete'], p.stdout)
+        self.assertTrue(all('left' in l and 's/trial' in l for l in lines))
+        # best.yaml: the engine loads it; header; the tuned value with its comment.
+        out = os.path.join(tmp, 'out')
+        best_yaml = os.path.join(out, 'best.yaml')
+        with open(best_yaml) as f:
+            text = f.read()
+        self.assertIn('produced by tune_gait', text)
+        self.assertIn('best trial #%d' % best['number'], text)
+        self.assertIn('sha256', text)
+        self.assertIn('date: ', text)
+        cfg = yaml.safe_load(text)
+        self.assertAlmostEqual(cfg['C8'], best['params']['C8'], places=5)
+        self.assertIn('tuned in [0.06, 0.3], start 0.3, Table I 0.3: step height', text)
+        self.assertEqual(cfg['max_velocity'], {'x': 0.33, 'y': 0.21, 'phi': 0.76})
+        gp = subprocess.run(['rosrun', 'omni_gait', 'gait_pattern', '--config', best_yaml, '--ticks', '3'],
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env())
+        self.assertEqual(gp.returncode, 0, gp.stderr)
+        with open(os.path.join(out, 'trials.csv')) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), s['trials_complete'])
+        self.assertEqual({r['state'] for r in rows}, {'COMPLETE'})
+        self.assertEqual(sorted(int(r['number']) for r in rows), list(range(len(rows))))
+        for name in ('history.png', 'importances.png'):
+            self.assertGreater(os.path.getsize(os.path.join(out, name)), 5000, name)
+        self.assertEqual({r['worker'].split('/')[-1] for r in rows}, {'0', '1'}, 'both workers ran trials')
+
+    def test_failed_trials_do_not_stop_the_search(self):
+        # C6 must stay <= C1 (0.02): most samples of [0, 0.5] are refused by the engine's validation.
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_fail_')
+        spec = write(os.path.join(tmp, 'spec.yaml'), {
+            'study': 'fail', 'start_config': START, 'parameters': {'C6': {'low': 0.0, 'high': 0.5}},
+            'scenarios': [{'file': scenario(tmp, 2.5)}], 'trials': 5, 'seed': 1, 'verify': 'none',
+            'output': 'out'})
+        p, _ = run(spec)
+        print(p.stdout)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        with open(os.path.join(tmp, 'out', 'trials.csv')) as f:
+            rows = list(csv.DictReader(f))
+        self.assertEqual(len(rows), 5)
+        failed = [r for r in rows if r['state'] == 'FAIL']
+        self.assertGreaterEqual(len(failed), 2)
+        for r in failed:
+            self.assertGreater(float(r['C6']), 0.02)
+            self.assertIn('invalid parameter combination', r['fail_reason'])
+            self.assertIn('C6', r['fail_reason'])
+        self.assertEqual(rows[0]['state'], 'COMPLETE')   # the start config
+        self.assertIn('failed: invalid parameter combination', p.stdout)
+
+
+class Resume(unittest.TestCase):
+    def test_interrupted_search_resumes_without_losing_a_trial(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_resume_')
+        db = os.path.join(tmp, 'resume.db')
+        spec = write(os.path.join(tmp, 'spec.yaml'), {
+            'study': 'resume', 'storage': db, 'start_config': START,
+            'parameters': {'C17': {'low': 0.03, 'high': 0.05}, 'C25': {'low': 0.065, 'high': 0.085}},
+            'scenarios': [{'file': scenario(tmp, 6.0)}], 'trials': 6, 'workers': 1, 'seed': 5,
+            'verify': 'none', 'output': 'out'})
+        # Like Ctrl-C in a terminal: SIGINT to the process group, once 2 trials are done.
+        proc = subprocess.Popen([sys.executable, TUNE, spec], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                                universal_newlines=True, env=env(), start_new_session=True)
+        deadline = time.time() + 300
+        done = []
+        while time.time() < deadline:
+            time.sleep(0.2)
+            if os.path.exists(db):
+                try:
+                    done = [t for t in study_trials(db, 'resume') if t.state.name == 'COMPLETE']
+                except Exception:  # noqa: BLE001 - the study is being created
+                    continue
+            if len(done) >= 2:
+                break
+        self.assertGreaterEqual(len(done), 2, 'no two trials within 300 s')
+        time.sleep(0.25)   # into the next trial
+        os.killpg(proc.pid, signal.SIGINT)
+        out, err = proc.communicate(timeout=120)
+        print(out, err)
+        self.assertNotEqual(proc.returncode, 0, 'the search was not interrupted')
+        before = {t.number: t for t in study_trials(db, 'resume')}
+        complete = {n: t for n, t in before.items() if t.state.name == 'COMPLETE'}
+        interrupted = [t for t in before.values() if t.state.name == 'FAIL' and
+                       t.user_attrs.get('fail_reason') == 'interrupted']
+        self.assertLess(len(complete), 6, 'the search ended before the interruption')
+        self.assertEqual([t for t in before.values() if t.state.name == 'RUNNING'], [])
+        print('interrupted after %d complete trials; interrupted trials: %s' % (
+            len(complete), [t.number for t in interrupted]))
+
+        p, _ = run(spec)
+        print(p.stdout)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        after = {t.number: t for t in study_trials(db, 'resume')}
+        for n, t in complete.items():   # nothing lost, nothing changed
+            self.assertEqual(after[n].state.name, 'COMPLETE')
+            self.assertEqual(after[n].params, t.params)
+            self.assertEqual(after[n].value, t.value)
+        self.assertEqual(sum(1 for t in after.values() if t.state.name == 'COMPLETE'), 6)
+        for t in interrupted:   # run again with the same parameters
+            again = [a for a in after.values() if a.user_attrs.get('retry_of') == t.number]
+            self.assertEqual(len(again), 1, 'interrupted trial %d not run again' % t.number)
+            self.assertEqual(again[0].params, t.params)
+            self.assertEqual(again[0].state.name, 'COMPLETE')
+        self.assertEqual(sum(1 for t in after.values() if t.user_attrs.get('start_config')
+                             and t.state.name == 'COMPLETE'), 1)
+
+        # Determinism: a trial's parameters scored again give the same score, to the last bit.
+        tune = load_tune()
+
+        class Args:
+            storage = trials = workers = output = verify = None
+        s = tune.load_spec(spec, Args())
+        t = complete[max(complete)]
+        score, per = tune.evaluate(s, t.params)
+        score2, per2 = tune.evaluate(s, t.params)
+        print('trial %d: stored %r, scored again %r and %r' % (t.number, t.value, score, score2))
+        self.assertEqual(score, t.value)
+        self.assertEqual(score2, t.value)
+        self.assertEqual(per, per2)
+        other = dict(t.params, C17=0.03 if t.params['C17'] > 0.04 else 0.05)
+        self.assertNotEqual(tune.evaluate(s, other)[0], t.value)
+
+
+GOOD = {'study': 'bad', 'start_config': START, 'parameters': {'C17': {'low': 0.03, 'high': 0.05}},
+        'scenarios': [{'file': os.path.join(PKG, 'test', 'scenarios', 'forward.yaml'), 'duration': 4}],
+        'trials': 2, 'verify': 'none', 'output': 'out'}
+
+
+class Spec(unittest.TestCase):
+    def bad(self, mutate, field, raw=None):
+        import copy
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_spec_')
+        s = copy.deepcopy(GOOD)
+        mutate(s, tmp)
+        path = write(os.path.join(tmp, 'spec.yaml'), raw if raw is not None else s)
+        p, wall = run(path, timeout=60.0)
+        lines = [l for l in p.stderr.splitlines() if l.strip()]
+        print('%s -> %s' % (field, lines))
+        self.assertEqual(p.returncode, 2, 'exit status %d for %s:\n%s' % (p.returncode, field, p.stderr))
+        self.assertEqual(len(lines), 1, 'not one error line: %r' % lines)
+        self.assertIn(field, lines[0])
+        self.assertEqual(p.stdout, '')
+        self.assertEqual(set(os.listdir(tmp)) - {'spec.yaml', 'extra.yaml'}, set(), 'something was run or created')
+
+    def test_unknown_parameter(self):
+        self.bad(lambda s, t: s['parameters'].update(C99={'low': 0, 'high': 1}), 'parameters.C99')
+
+    def test_bound_outside_the_engine_range(self):
+        self.bad(lambda s, t: s['parameters'].update(C17={'low': 0.03, 'high': 0.9}), 'parameters.C17.high')
+
+    def test_open_bound(self):   # Ct1 in (0, pi): 0 itself is refused
+        self.bad(lambda s, t: s['parameters'].update(Ct1={'low': 0.0, 'high': 2.0}), 'parameters.Ct1.low')
+
+    def test_low_not_below_high(self):
+        self.bad(lambda s, t: s['parameters'].update(C17={'low': 0.05, 'high': 0.03}), 'parameters.C17')
+
+    def test_missing_bound(self):
+        self.bad(lambda s, t: s['parameters'].update(C17={'low': 0.03}), 'parameters.C17.high')
+
+    def test_missing_scenario_file(self):
+        self.bad(lambda s, t: s['scenarios'].append({'file': 'nowhere.yaml'}), 'scenarios[1].file')
+
+    def test_malformed_scenario(self):
+        def m(s, t):
+            write(os.path.join(t, 'extra.yaml'), {'duration': 2.0, 'commands': [{'at': 0.0, 'vz': 1.0}]})
+            s['scenarios'].append({'file': 'extra.yaml'})
+        self.bad(m, 'scenarios[1].file')
+
+    def test_unknown_field(self):
+        self.bad(lambda s, t: s.update(budget=3), 'budget')
+
+    def test_unknown_objective_term(self):
+        self.bad(lambda s, t: s.update(objective={'beauty': 1.0}), 'objective.beauty')
+
+    def test_missing_start_config(self):
+        self.bad(lambda s, t: s.update(start_config='nowhere.yaml'), 'start_config')
+
+    def test_invalid_start_config(self):
+        def m(s, t):
+            write(os.path.join(t, 'extra.yaml'), {'C6': 0.5})   # C6 > C1
+            s['start_config'] = 'extra.yaml'
+        self.bad(m, 'start_config')
+
+    def test_bad_storage(self):
+        self.bad(lambda s, t: s.update(storage='redis://localhost/0'), 'storage')
+
+    def test_bad_trials(self):
+        self.bad(lambda s, t: s.update(trials=0), 'trials')
+
+    def test_bad_backend(self):
+        self.bad(lambda s, t: s.update(backend='gazebo'), 'backend')
+
+    def test_not_yaml(self):
+        self.bad(lambda s, t: None, 'YAML', raw='parameters: [1, 2\n')
+
+
+if __name__ == '__main__':
+    import rostest
+    which = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('-') else 'spec'
+    cls = {'search': Search, 'resume': Resume, 'spec': Spec}[which]
+    rostest.rosrun('omni_gait', 'tune_gait_' + which, cls, sys.argv)
