@@ -24,9 +24,7 @@ parameters:
   C20: {low: -0.15, high: 0.02, why: "lean walking forward and turning"}
   C25: {low: 0.06, high: 0.1, why: "step frequency"}
   C26: {low: 0.0, high: 0.02, why: "step frequency per unit forward velocity"}
-  max_velocity/x:   {low: 0.2, high: 0.45, why: "calibration: cmd_vel of gait velocity 1"}
-  max_velocity/y:   {low: 0.1, high: 0.3, why: "calibration"}
-  max_velocity/phi: {low: 0.5, high: 1.1, why: "calibration"}
+calibrate: [x, y, phi]               # per trial: max_velocity = its speed at gait velocity 1
 notes:
   C8: "0.3 x 0.44 m legs lift the foot ~20 cm and throw the robot over (shared/notes/feasibility.md)"
   C9: "scaled with C8"

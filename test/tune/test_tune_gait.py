@@ -2,7 +2,7 @@
 """Tests of tune_gait (scripts/tune_gait), small searches on short scenarios (in-process backend).
 
     test_tune_gait.py search      a deliberately bad start config (Table I's step height C8 = 0.3,
-                                  which falls) is improved by a 6-trial search; outputs; failed trials
+                                  which falls) is improved by an 8-trial search; outputs; failed trials
     test_tune_gait.py resume      a search interrupted like Ctrl-C keeps its trials and finishes when
                                   run again; the interrupted trial is run again; trial determinism
     test_tune_gait.py spec        malformed specs: exit status 2, one line naming the field, nothing run
@@ -84,7 +84,7 @@ class Search(unittest.TestCase):
         spec = write(os.path.join(tmp, 'spec.yaml'), {
             'study': 'improve', 'storage': 'improve.db', 'start_config': bad_start(tmp),
             'parameters': {'C8': {'low': 0.06, 'high': 0.3, 'why': 'step height'}},
-            'scenarios': [{'file': scenario(tmp)}], 'trials': 6, 'workers': 2, 'seed': 3,
+            'scenarios': [{'file': scenario(tmp)}], 'trials': 8, 'workers': 2, 'seed': 3,
             'verify': 'none', 'output': 'out'})
         p, wall = run(spec)
         print(p.stdout)
@@ -102,8 +102,8 @@ class Search(unittest.TestCase):
         self.assertFalse(best['scenarios']['fwd']['fell'])
         self.assertGreater(best['score'], start['score'] + 1.0)
         self.assertGreater(best['scenarios']['fwd']['speed_ratio'], 0.5)
-        # Two workers may both start the last trial: 6, or 7 when they finished at the same moment.
-        self.assertIn(s['trials_complete'], (6, 7))
+        # Two workers may both start the last trial: 8, or 9 when they finished at the same moment.
+        self.assertIn(s['trials_complete'], (8, 9))
         # Progress lines: one per trial with the best so far and the time left.
         lines = [l for l in p.stdout.splitlines() if re.match(r'tune_gait: trial +\d+ ', l)]
         self.assertEqual(len(lines), s['trials_complete'], p.stdout)
