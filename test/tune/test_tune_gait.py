@@ -85,7 +85,7 @@ class Search(unittest.TestCase):
             'study': 'improve', 'storage': 'improve.db', 'start_config': bad_start(tmp),
             'parameters': {'C8': {'low': 0.06, 'high': 0.3, 'why': 'step height'}},
             'scenarios': [{'file': scenario(tmp)}], 'trials': 8, 'workers': 2, 'seed': 3,
-            'verify': 'none', 'output': 'out'})
+            'calibrate': ['x'], 'verify': 'none', 'output': 'out'})
         p, wall = run(spec)
         print(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
@@ -120,7 +120,13 @@ class Search(unittest.TestCase):
         cfg = yaml.safe_load(text)
         self.assertAlmostEqual(cfg['C8'], best['params']['C8'], places=5)
         self.assertIn('tuned in [0.06, 0.3], start 0.3, Table I 0.3: step height', text)
-        self.assertEqual(cfg['max_velocity'], {'x': 0.33, 'y': 0.21, 'phi': 0.76})
+        # max_velocity/x calibrated in the best trial (its speed at gait velocity 1), y and phi as started.
+        cal = best['scenarios']['_calibration']['x']
+        self.assertGreater(cal, 0.1)
+        self.assertAlmostEqual(cfg['max_velocity']['x'], cal, places=5)
+        self.assertEqual((cfg['max_velocity']['y'], cfg['max_velocity']['phi']), (0.21, 0.76))
+        self.assertIn('calibrated: the speed at gait velocity 1', text)
+        self.assertIsNone(start['scenarios']['_calibration']['x'])   # the start config falls at gait velocity 1
         gp = subprocess.run(['rosrun', 'omni_gait', 'gait_pattern', '--config', best_yaml, '--ticks', '3'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env())
         self.assertEqual(gp.returncode, 0, gp.stderr)
