@@ -1,7 +1,7 @@
 """Helpers for the walk_probe experiments (test/experiments/*.py): run walk_probe, read its JSON report.
 
-walk_probe is found through $WALK_PROBE, else the default experiment workspace
-/tmp/ws_exp/devel/lib/omni_gait/walk_probe, else $omni_gait_ws/devel/lib/omni_gait/walk_probe.
+walk_probe is found through $WALK_PROBE, else $omni_gait_ws/devel/lib/omni_gait/walk_probe (source
+scripts/env.sh), else /tmp/ws_exp/devel/lib/omni_gait/walk_probe.
 Run with /usr/bin/python3 (Debian's). Everything is deterministic: the same arguments give the same report.
 """
 import json
@@ -17,9 +17,10 @@ CONFIG = os.path.join(PKG, "config", "nimbro_op_sim.yaml")
 def walk_probe_path():
     if os.environ.get("WALK_PROBE"):
         return os.environ["WALK_PROBE"]
-    candidates = ["/tmp/ws_exp/devel/lib/omni_gait/walk_probe"]
+    candidates = []
     if os.environ.get("omni_gait_ws"):
         candidates.append(os.path.join(os.environ["omni_gait_ws"], "devel/lib/omni_gait/walk_probe"))
+    candidates.append("/tmp/ws_exp/devel/lib/omni_gait/walk_probe")
     for c in candidates:
         if os.path.exists(c):
             return c

@@ -2,12 +2,12 @@
 # Reproduces the walk_probe experiments of issue 5 and the figures doc/fig5_tracking*.png and
 # doc/path_tour.png (open loop, in-process, deterministic; about 10 minutes of CPU on this machine).
 #   bash test/experiments/run_all.sh [OUTDIR]      (default OUTDIR /tmp/omni_gait_experiments)
-# walk_probe: $WALK_PROBE, default /tmp/ws_exp/devel/lib/omni_gait/walk_probe (see the README for the build).
+# walk_probe: $WALK_PROBE, default the workspace of scripts/setup.sh (scripts/common.sh).
 set -eu
 export PATH=/usr/bin:$PATH
 here=$(cd "$(dirname "$0")" && pwd); pkg=$(cd "$here/../.." && pwd); cd "$pkg"
 out=${1:-/tmp/omni_gait_experiments}; mkdir -p "$out"
-export WALK_PROBE=${WALK_PROBE:-/tmp/ws_exp/devel/lib/omni_gait/walk_probe}
+export WALK_PROBE=${WALK_PROBE:-$(source "$pkg/scripts/common.sh" && echo "$omni_gait_ws")/devel/lib/omni_gait/walk_probe}
 wp=$WALK_PROBE; cfg=config/nimbro_op_sim.yaml
 
 echo "== figures"
