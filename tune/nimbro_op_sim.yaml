@@ -9,7 +9,7 @@ start_config: ../config/nimbro_op_sim_hand.yaml
 parameters:
   C2:  {low: 0.0, high: 0.15, why: "halt leg roll: stance width"}
   C3:  {low: -0.05, high: 0.08, why: "halt leg pitch: trunk over the feet"}
-  C6:  {low: 0.0, high: 0.05, why: "ground push of the support leg"}
+  C6:  {low: 0.0, high: 0.02, why: "ground push of the support leg (at most C1 = 0.02)"}
   C8:  {low: 0.06, high: 0.18, why: "step height"}
   C9:  {low: 0.0, high: 0.1, why: "step height per unit gait velocity"}
   Ct1: {low: 1.8, high: 2.9, why: "swing stop timing"}

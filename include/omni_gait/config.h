@@ -51,6 +51,15 @@ struct GaitConfig {
   double C27 = 0.0;      ///< lateral proportional step frequency [rad per T0]
   // Not in Table I: the control cycle that C22-C27 are given for (gait-equations.md).
   double T0 = 0.01;      ///< nominal control cycle [s]
+  // Not in the paper (beyond the paper, gait-equations.md "Start and stop"): the start from the
+  // halt pose (GaitEngine, "Start"). Entered at tau = 0 from standing, the paper's pattern lifts
+  // the right foot while its hip swing (17) is already ~57 % into its wave and the trunk has not
+  // moved over the left foot. Defaults found with walk_probe and config/nimbro_op_sim.yaml (every
+  // direction from halt and 20 start/stop cycles walk for Cs0 in [2, 4.5], Cs1 in [3.9, 6.3],
+  // Cs2 in [0.04, 0.12]); 0, 0, 0 is the start of the paper's pattern blended in from tau = 0.
+  double Cs0 = 3.1416;   ///< start hip shift phase: motion phase before the first lift over which the hip alone shifts the trunk over the first support foot (the left), feet on the ground [rad of motion phase]
+  double Cs1 = 4.7124;   ///< start in-place phase: motion phase after the first lift (tau = 0) over which the gait velocity is held at zero, the first steps in place [rad of motion phase]
+  double Cs2 = 0.08;     ///< start hip shift amplitude: lateral hip swing beyond (17)'s value at the first lift, towards the first support foot, faded out over the first step; only with Cs0 > 0 [rad]
 };
 
 /// The Arm Interface's parameters (beyond the paper; the paper calls the arm motion
@@ -62,8 +71,8 @@ struct ArmConfig {
   double swing = 0.0;           ///< sagittal arm swing amplitude per unit Vx, against the leg [rad]
 };
 
-/// Number of scalar parameters in GaitConfig (C1-C27, Ct0, Ct1, T0 = "nominal_period").
-inline constexpr std::size_t kNumGaitParams = 30;
+/// Number of scalar parameters in GaitConfig (C1-C27, Ct0, Ct1, T0 = "nominal_period", Cs0-Cs2).
+inline constexpr std::size_t kNumGaitParams = 33;
 /// Number of scalar parameters in ArmConfig.
 inline constexpr std::size_t kNumArmParams = 4;
 
@@ -81,7 +90,7 @@ using ParamInfo = ParamEntry<GaitConfig>;
 /// A parameter of ArmConfig.
 using ArmParamInfo = ParamEntry<ArmConfig>;
 
-/// The parameters in the order of Table I, then T0.
+/// The parameters in the order of Table I, then T0, then the start parameters (not in the paper).
 inline const std::array<ParamInfo, kNumGaitParams>& gaitParams() {
   static const std::array<ParamInfo, kNumGaitParams> table{{
       {"C1", "Halt Position Leg Extension", "1", &GaitConfig::C1},
@@ -114,6 +123,9 @@ inline const std::array<ParamInfo, kNumGaitParams>& gaitParams() {
       {"C26", "Sagittal Proportional Step Frequency", "rad per T0", &GaitConfig::C26},
       {"C27", "Lateral Proportional Step Frequency", "rad per T0", &GaitConfig::C27},
       {"nominal_period", "Nominal Control Cycle T0 (not in Table I)", "s", &GaitConfig::T0},
+      {"Cs0", "Start Hip Shift Phase (not in the paper)", "rad", &GaitConfig::Cs0},
+      {"Cs1", "Start In-Place Phase (not in the paper)", "rad", &GaitConfig::Cs1},
+      {"Cs2", "Start Hip Shift Amplitude (not in the paper)", "rad", &GaitConfig::Cs2},
   }};
   return table;
 }

@@ -41,6 +41,9 @@ inline ParamRange gaitParamRange(const std::string& name) {
   if (name == "C25") return {0.0, kPi / 2, true, false};
   if (name == "C26" || name == "C27") return {-kPi / 2, kPi / 2};
   if (name == "nominal_period") return {0.0, 1.0, true, false};
+  if (name == "Cs0") return {0.0, 2 * kPi};  // a start shifts the hip over at most one stride
+  if (name == "Cs1") return {0.0, 4 * kPi};  // at most two strides in place
+  if (name == "Cs2") return {0.0, 0.5};      // like C17
   return {0.0, 1.0};  // C10-C16: swing amplitudes and offsets [rad]
 }
 

@@ -2,6 +2,22 @@
 // in one real-time safe step(dt, input). Adds what the paper leaves open (gait-equations.md,
 // "Beyond the paper"): a smooth start from and stop into the halt pose, slewed live parameter
 // changes, an arm interface, per-joint limits, and rejection of non-finite input.
+//
+// Start (beyond the paper; parameters Cs0-Cs2 of GaitConfig). Entered at tau = 0 from standing,
+// the paper's pattern lifts the right foot while the hip swing (17) is already ~57 % into its wave
+// and the trunk, at rest, has not moved over the left foot: the robot rolls onto the swing side.
+// A start from the halt pose therefore runs in three stages, all measured in motion phase (so
+// they do not depend on the control rate):
+//   1. hip shift: tau starts at -Cs0; with both feet on the ground (no lift, support kDouble) only
+//      the leg roll moves, along a smoothstep from the halt pose to hipSwing(0) - Cs2 at tau = 0,
+//      shifting the trunk over the left foot;
+//   2. first step: from tau = 0 the hip swing (17) is in full (plus the extra shift Cs2, faded out
+//      linearly), and the rest of the pattern (lift, swings, leans, arms) blends in over pi;
+//   3. steps in place: the gait velocity V is held at exactly zero until the phase is Cs1 past
+//      tau = 0, then slews (21)-(23) towards the command, starting within the tick.
+// A walk request while stopping waits until the stop has ended in the halt pose, so every start
+// begins from standing. With Cs0 = Cs1 = Cs2 = 0 the start is the paper's pattern blended in from
+// tau = 0 with V free from the first tick.
 #pragma once
 
 #include <Eigen/Core>
@@ -26,9 +42,10 @@ namespace omni_gait {
 /// What the engine is doing.
 enum class MotionState : std::uint8_t {
   kHalted = 0,    ///< standing in the halt pose, phase frozen
-  kStarting = 1,  ///< first step: the pattern is blended in over pi of motion phase
+  kStarting = 1,  ///< hip shift over Cs0 of motion phase, then the pattern blended in over pi
   kWalking = 2,   ///< the full pattern
-  kStopping = 3,  ///< last step: the pattern is blended out over pi of motion phase
+  kStopping = 3,  ///< last step: the pattern is blended out over pi of motion phase; a walk
+                  ///< request waits until it has ended
 };
 
 /// Which leg carries the robot (support exchange at tau = 0 and tau = +-pi, Sec. III-B2).
@@ -40,7 +57,7 @@ struct GaitInput {
   /// bound of eq. (20) [1]. Non-finite components make the whole command rejected.
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
   /// true: walk (at zero velocity: step in place); false: slow to zero, stop at the next support
-  /// exchange and blend into the halt pose.
+  /// exchange and blend into the halt pose. A start holds V at zero for its first steps (Cs1).
   bool walk = false;
 };
 
@@ -52,7 +69,7 @@ struct GaitOutput {
   std::array<ArmParams, 2> arm_params{};  ///< Arm Interface inputs
   double tau = 0.0;                       ///< motion phase [rad], in [-pi, pi)
   Eigen::Vector3d V = Eigen::Vector3d::Zero();  ///< smoothed gait velocity, eqs. (21)-(23) [1]
-  double blend = 0.0;                     ///< 0 = halt pose, 1 = full pattern [1]
+  double blend = 0.0;                     ///< 0 = halt pose, 1 = full pattern [1] (not the hip shift of a start)
   MotionState state = MotionState::kHalted;
   Support support = Support::kDouble;
   std::uint64_t rejected_inputs = 0;      ///< commands refused so far (non-finite components)
@@ -104,12 +121,12 @@ inline bool ValidConfig::make(const GaitConfig& c, const EngineOptions& options,
 }
 
 /// Largest rate at which each parameter slews during a live change [unit/s], in the order of
-/// gaitParams(): angles 0.2 rad/s, extensions 0.2 /s, timings 1 rad/s, the norm 5 /s,
+/// gaitParams(): angles 0.2 rad/s, extensions 0.2 /s, timings (Ct0, Ct1, Cs0, Cs1) 1 rad/s, the norm 5 /s,
 /// accelerations 0.02 /s, step frequencies 0.1 rad/T0 per s, T0 0.01 s/s.
 inline double paramSlewRate(const char* name) {
   const std::string n(name);
   if (n == "C1" || n == "C6" || n == "C7" || n == "C8" || n == "C9") return 0.2;
-  if (n == "Ct0" || n == "Ct1") return 1.0;
+  if (n == "Ct0" || n == "Ct1" || n == "Cs0" || n == "Cs1") return 1.0;
   if (n == "C21") return 5.0;
   if (n == "C22" || n == "C23" || n == "C24") return 0.02;
   if (n == "C25" || n == "C26" || n == "C27") return 0.1;
@@ -170,6 +187,8 @@ class GaitEngine {
       blend_ = 0.0;
     }
     have_previous_ = false;
+    start_progress_ = 0.0;
+    holding_ = false;
   }
 
   /// Validates and slews to `config` (not real-time safe). An invalid set is refused as a whole;
@@ -238,13 +257,18 @@ class GaitEngine {
     // Control Interface, eqs. (20)-(25), and the start/stop state machine.
     if (state_ == MotionState::kHalted) {
       if (walk && dt > 0.0) {
+        // Beyond the paper: the start begins Cs0 of motion phase before the first lift (tau = 0)
+        // with the feet on the ground, so that the hip swing can shift the trunk first.
         state_ = MotionState::kStarting;
         control_ = ControlState{};
+        control_.tau = c.Cs0 > 0.0 ? wrapPhase(-c.Cs0) : 0.0;
         blend_ = 0.0;
+        start_progress_ = 0.0;
+        holding_ = true;
       }
-    } else if (walk && state_ == MotionState::kStopping) {
-      state_ = MotionState::kStarting;  // resume from the current blend
     }
+    // A walk request while stopping waits until the stop has ended in the halt pose (beyond the
+    // paper: every start then begins from standing, with the weight shift of Cs0).
     if (state_ != MotionState::kHalted) {
       const bool slowing = !walk || state_ == MotionState::kStopping;
       // The p-norm bound (20), computed again only when the command or C21 changed.
@@ -259,13 +283,33 @@ class GaitEngine {
       // (21)-(25); outside pure mode (24) is integrated with the trapezoid rule, so the phase in
       // seconds does not depend on the control rate.
       double advance = 0.0;
-      control_ = advanceControl(control_, target, c, scale, !options_.pure, &advance);
+      if (holding_) {
+        // First steps in place (beyond the paper): V is held at zero (so it is exactly zero and
+        // the phase advances at C25) until the phase is Cs1 past the first lift; the slew towards
+        // the target starts within the tick at that point, for rate independence.
+        const double remaining = c.Cs0 + c.Cs1 - start_progress_;
+        const double held_step = phaseStep(c, control_.V, scale);
+        if (remaining >= held_step) {
+          control_ = advanceControl(control_, Eigen::Vector3d::Zero(), c, scale, true, &advance);
+        } else {
+          const double f = remaining > 0.0 ? remaining / held_step : 0.0;
+          double a_held = 0.0, a_free = 0.0;
+          control_ = advanceControl(control_, Eigen::Vector3d::Zero(), c, scale * f, true, &a_held);
+          control_ = advanceControl(control_, target, c, scale * (1.0 - f), true, &a_free);
+          advance = a_held + a_free;
+          holding_ = false;
+        }
+      } else {
+        control_ = advanceControl(control_, target, c, scale, !options_.pure, &advance);
+      }
+      if (state_ == MotionState::kStarting || holding_) start_progress_ += advance;
       // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
       double past_exchange = -1.0;
       if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
       if (control_.tau < tau_before) past_exchange = control_.tau + kPi;
       if (state_ == MotionState::kStarting) {
-        blend_ = std::min(1.0, blend_ + advance / kPi);
+        // The pattern is blended in over pi of phase from the first lift.
+        blend_ = std::min(1.0, std::max(0.0, (start_progress_ - c.Cs0) / kPi));
         if (blend_ >= 1.0) state_ = MotionState::kWalking;
       }
       // Stop at this exchange only if V reached zero before the phase reached the exchange
@@ -275,13 +319,14 @@ class GaitEngine {
           zeroVelocityFraction(V_before, c, scale) <= (advance - past_exchange) / advance) {
         state_ = MotionState::kStopping;
         blend_ = 1.0 + advance / kPi - past_exchange / kPi;  // decremented below by `advance`
+        holding_ = false;
       }
       if (state_ == MotionState::kStopping) {
         blend_ = std::max(0.0, blend_ - advance / kPi);
         if (blend_ <= 0.0) {
           state_ = MotionState::kHalted;
           blend_ = 0.0;
-          control_ = ControlState{};  // the next start begins at tau = 0
+          control_ = ControlState{};  // the next start begins Cs0 before tau = 0
         }
       }
     }
@@ -321,6 +366,19 @@ class GaitEngine {
     // sin of the left leg phase wrap(tau + pi) is -sin(tau).
     const double hip = hipSwing(c, tau);
     const double sin_tau = detail::sinPhase(tau);
+    // Start (beyond the paper, see the top of this file): during the first Cs0 of phase only the
+    // leg roll moves, along a smoothstep from the halt pose to hipSwing(0) - Cs2; from the first
+    // lift (tau = 0) on, the hip swing is in full plus the extra shift -Cs2 fading out with the
+    // blend, and the rest of the pattern blends in. With Cs0 = 0 the hip blends in with the rest.
+    const bool shifting = state_ == MotionState::kStarting && start_progress_ < c.Cs0;
+    const bool hip_first = state_ == MotionState::kStarting && c.Cs0 > 0.0;
+    double hip_start = 0.0;  // leg roll of the start beyond the halt pose and the blended pattern
+    if (shifting) {
+      const double x = start_progress_ / c.Cs0;
+      hip_start = x * x * (3.0 - 2.0 * x) * (hipSwing(c, 0.0) - c.Cs2);
+    } else if (hip_first) {
+      hip_start = hip - c.Cs2 * (1.0 - blend_);
+    }
     LegParams params[2];
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
@@ -329,12 +387,15 @@ class GaitEngine {
       const double gamma = swingGamma(c, t);
       const LegParams halt = haltPosition(c, sigma);
       LegParams p = halt;
-      if (blend_ >= 1.0) {
+      if (shifting) {
+        p.leg_roll += hip_start;
+      } else if (blend_ >= 1.0) {
         p = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
-      } else if (blend_ > 0.0) {
+      } else if (blend_ > 0.0 || hip_first) {
         const LegParams full = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
+        const double hip_in = hip_first ? hip : 0.0;  // shifted in before the lift, not blended
         p.eta = halt.eta + blend_ * (full.eta - halt.eta);
-        p.leg_roll = halt.leg_roll + blend_ * (full.leg_roll - halt.leg_roll);
+        p.leg_roll = halt.leg_roll + hip_start + blend_ * (full.leg_roll - halt.leg_roll - hip_in);
         p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
         p.leg_yaw = halt.leg_yaw + blend_ * (full.leg_yaw - halt.leg_yaw);
       }
@@ -375,7 +436,7 @@ class GaitEngine {
     out.V = V;
     out.blend = blend_;
     out.state = state_;
-    out.support = state_ == MotionState::kHalted ? Support::kDouble
+    out.support = state_ == MotionState::kHalted || shifting ? Support::kDouble
                   : tau <= 0.0                   ? Support::kRight
                                                  : Support::kLeft;
     out.rejected_inputs = rejected_inputs_;
@@ -427,6 +488,8 @@ class GaitEngine {
   Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();
   MotionState state_ = MotionState::kHalted;
   double blend_ = 0.0;
+  double start_progress_ = 0.0;  // motion phase advanced since the start began [rad]
+  bool holding_ = false;         // V held at zero: first steps in place (Cs1)
   // Flat per-joint limits (flatten() order): position bounds [rad], largest speed [rad/s].
   double lower_[kJoints] = {}, upper_[kJoints] = {}, max_speed_flat_[kJoints] = {};
   double previous_[kJoints] = {};  // last targets [rad]

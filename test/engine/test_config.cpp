@@ -34,7 +34,8 @@ TEST(Config, DefaultsAreTableIAndValid) {
   EXPECT_EQ(c.C25, 0.09);
   EXPECT_EQ(c.T0, 0.01);
   EXPECT_TRUE(validate(c).ok()) << validate(c).message;
-  EXPECT_EQ(gaitParams().size(), 30u);
+  EXPECT_EQ(gaitParams().size(), 33u);
+  EXPECT_STREQ(findGaitParam("Cs0")->denotation, "Start Hip Shift Phase (not in the paper)");
   EXPECT_STREQ(findGaitParam("C14")->denotation, "Turning Lateral Swing Amplitude Offset");
   EXPECT_EQ(findGaitParam("C28"), nullptr);
 }
@@ -71,6 +72,10 @@ TEST(Config, ValidationNamesParameterAndRange) {
       {"phase stalls", [](GaitConfig& c) { c.C26 = -0.1; }, "C26", "must be above 0"},
       {"C2 huge", [](GaitConfig& c) { c.C2 = 3.0; }, "C2", "[-1, 1]"},
       {"C10 negative", [](GaitConfig& c) { c.C10 = -0.1; }, "C10", "[0, 1]"},
+      {"Cs0 > 2 pi", [](GaitConfig& c) { c.Cs0 = 7.0; }, "Cs0", "[0, 6.28319]"},
+      {"Cs1 negative", [](GaitConfig& c) { c.Cs1 = -0.1; }, "Cs1", "[0, 12.5664]"},
+      {"Cs2 nan", [](GaitConfig& c) { c.Cs2 = NAN; }, "Cs2", "not finite"},
+      {"Cs2 > 0.5", [](GaitConfig& c) { c.Cs2 = 0.6; }, "Cs2", "[0, 0.5]"},
   };
   for (const BadCase& bc : cases) {
     GaitConfig c;

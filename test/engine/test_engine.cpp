@@ -344,3 +344,127 @@ TEST(Engine, TickAllocatesNothing) {
   EXPECT_GT(test_util::allocationCount(), after);
   delete v;
 }
+
+// Start (beyond the paper, engine.h "Start"; Cs0-Cs2): hip shift with the feet down, first step,
+// steps in place, and a walk request during a stop.
+
+TEST(Engine, StartShiftsTheHipOverTheLeftFootBeforeTheFirstLift) {
+  const GaitConfig c;  // Cs0 = pi, Cs2 = 0.08
+  ASSERT_GT(c.Cs0, 0.0);
+  GaitEngine engine(c);
+  const GaitOutput halt = engine.step(0.01, kStop);
+  const double target = hipSwing(c, 0.0) - c.Cs2;  // leg roll beyond the halt pose at tau = 0
+  ASSERT_LT(target, -0.05);
+  double last_shift = 0.0;
+  int shift_ticks = 0;
+  GaitOutput o;
+  for (int k = 0;; ++k) {
+    ASSERT_LT(k, 100) << "the shift ends";
+    o = engine.step(0.01, walk(0, 1, 0));
+    if (k == 0) EXPECT_NEAR(o.tau, wrapPhase(-c.Cs0 + 0.09), 1e-12) << "starts Cs0 before tau = 0";
+    if (o.tau >= 0.0 && o.tau < 1.0) break;  // first lift
+    ++shift_ticks;
+    EXPECT_EQ(o.state, MotionState::kStarting);
+    EXPECT_EQ(o.support, Support::kDouble) << "both feet down";
+    EXPECT_EQ(o.blend, 0.0);
+    EXPECT_TRUE(o.V.isZero(0.0));
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_EQ(o.leg_params[s].eta, halt.leg_params[s].eta) << "no lift, no push";
+      EXPECT_EQ(o.leg_params[s].leg_pitch, halt.leg_params[s].leg_pitch);
+      EXPECT_EQ(o.leg_params[s].leg_yaw, 0.0);
+    }
+    const double shift = o.leg_params[0].leg_roll - halt.leg_params[0].leg_roll;
+    EXPECT_NEAR(o.leg_params[1].leg_roll - halt.leg_params[1].leg_roll, shift, 1e-15) << "same for both legs";
+    EXPECT_LE(shift, last_shift) << "monotone towards the left foot";
+    EXPECT_GE(shift, target - 1e-12);
+    last_shift = shift;
+  }
+  EXPECT_EQ(shift_ticks, static_cast<int>(std::ceil(c.Cs0 / 0.09)) - 1);
+  EXPECT_NEAR(last_shift, target, 0.01) << "arrives at hipSwing(0) - Cs2";
+  // First lift: the right foot (the trunk is over the left one), hip swing in full.
+  EXPECT_EQ(o.state, MotionState::kStarting);
+  EXPECT_EQ(o.support, Support::kLeft) << "tau in (0, pi): the right leg lifts, the left one carries";
+  EXPECT_GT(o.blend, 0.0);
+  EXPECT_GT(o.leg_params[0].eta, halt.leg_params[0].eta) << "right foot lifts";
+  EXPECT_LT(o.leg_params[1].eta, halt.leg_params[1].eta) << "left leg pushes";
+  const double roll = o.leg_params[0].leg_roll - halt.leg_params[0].leg_roll;
+  EXPECT_NEAR(roll, hipSwing(c, o.tau) - c.Cs2 * (1.0 - o.blend), 1e-12);
+  // The extra shift is gone when the pattern is in full.
+  for (int k = 0; k < 100 && o.state == MotionState::kStarting; ++k) o = engine.step(0.01, walk(0, 1, 0));
+  EXPECT_EQ(o.state, MotionState::kWalking);
+  const LegParams full = motionPattern(c, o.tau, o.V, Side::kRight);
+  EXPECT_NEAR(o.leg_params[0].leg_roll, full.leg_roll, 1e-12);
+}
+
+TEST(Engine, StartStepsInPlaceForCs1BeforeTheVelocitySlews) {
+  const GaitConfig c;
+  // V is zero until the phase is Cs1 past the first lift, i.e. Cs0 + Cs1 after the start at
+  // C25 per T0; then it slews at C23 per T0. The same at every control rate.
+  const double release = (c.Cs0 + c.Cs1) / c.C25 * c.T0;  // [s]
+  for (double dt : {0.001, 0.01, 0.02}) {
+    GaitEngine engine(c);
+    engine.step(dt, kStop);
+    const int n = static_cast<int>(std::lround(2.0 / dt));
+    for (int k = 1; k <= n; ++k) {
+      const GaitOutput o = engine.step(dt, walk(0, -1, 0));
+      const double t = k * dt;
+      const double expected = -std::min(1.0, std::max(0.0, t - release) * c.C23 / c.T0);
+      ASSERT_NEAR(o.V.y(), expected, 1e-9) << "dt " << dt << " t " << t;
+      if (t < release - 1e-9) ASSERT_TRUE(o.V.isZero(0.0));
+      if (t > release + 0.1) ASSERT_EQ(o.state, MotionState::kWalking);
+    }
+  }
+  // Cs1 = 0: the velocity slews from the first lift on.
+  GaitConfig now = c;
+  now.Cs1 = 0.0;
+  GaitEngine engine(now);
+  engine.step(0.01, kStop);
+  GaitOutput o;
+  for (int k = 0; k < 40; ++k) o = engine.step(0.01, walk(1, 0, 0));  // past tau = 0 (35 ticks)
+  EXPECT_GT(o.V.x(), 0.0);
+  EXPECT_LT(o.V.x(), 6 * now.C22 + 1e-12);
+}
+
+TEST(Engine, StartWithoutShiftOrHoldIsThePatternBlendedInFromTauZero) {
+  GaitConfig c;
+  c.Cs0 = c.Cs1 = c.Cs2 = 0.0;
+  GaitEngine engine(c);
+  const GaitOutput halt = engine.step(0.01, kStop);
+  for (int k = 0; k < 30; ++k) {
+    const GaitOutput o = engine.step(0.01, walk(1, 0, 0));
+    EXPECT_EQ(o.state, MotionState::kStarting);
+    EXPECT_NEAR(o.tau, (k + 1) * 0.09 + 0.5 * 0.008 * (k + 1) * (k + 1) * 0.0085, 1e-9)
+        << "tau from 0, V slewing from the first tick";
+    EXPECT_NEAR(o.V.x(), (k + 1) * 0.0085, 1e-12);
+    EXPECT_NEAR(o.blend, o.tau / M_PI, 1e-12);
+    for (int s = 0; s < 2; ++s) {
+      const LegParams full = motionPattern(c, o.tau, o.V, static_cast<Side>(s));
+      EXPECT_NEAR(o.leg_params[s].leg_roll,
+                  halt.leg_params[s].leg_roll + o.blend * (full.leg_roll - halt.leg_params[s].leg_roll), 1e-12);
+      EXPECT_NEAR(o.leg_params[s].eta, halt.leg_params[s].eta + o.blend * (full.eta - halt.leg_params[s].eta),
+                  1e-12);
+    }
+  }
+}
+
+TEST(Engine, WalkRequestWhileStoppingWaitsForTheHaltPose) {
+  GaitEngine engine;
+  for (int k = 0; k < 300; ++k) engine.step(0.01, walk(1, 0, 0));
+  GaitOutput o;
+  int k = 0;
+  for (; k < 1000; ++k) {
+    o = engine.step(0.01, kStop);
+    if (o.state == MotionState::kStopping) break;
+  }
+  ASSERT_EQ(o.state, MotionState::kStopping);
+  const GaitOutput halt = GaitEngine().step(0.01, kStop);
+  std::vector<MotionState> states;
+  for (k = 0; k < 300; ++k) {
+    o = engine.step(0.01, walk(1, 0, 0));
+    if (states.empty() || states.back() != o.state) states.push_back(o.state);
+    if (o.state == MotionState::kHalted) EXPECT_EQ(maxDiff(o, halt), 0.0) << "the stop ends in the halt pose";
+  }
+  const std::vector<MotionState> expected{MotionState::kStopping, MotionState::kHalted, MotionState::kStarting,
+                                          MotionState::kWalking};
+  EXPECT_EQ(states, expected);
+}
