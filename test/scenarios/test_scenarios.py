@@ -225,6 +225,9 @@ class Malformed(unittest.TestCase):
     def test_unknown_gait_param(self):
         self.bad(lambda s: s.update(gait_params={'C99': 1.0}), 'C99')
 
+    def test_gait_params_the_engine_refuses(self):   # C1 + C8 + C9 <= 1: checked before anything starts
+        self.bad(lambda s: s.update(gait_params={'C8': 0.5, 'C9': 0.6}), 'C8')
+
     def test_unknown_servo_key(self):
         self.bad(lambda s: s.update(servo={'slope': 4}), 'slope')
 
