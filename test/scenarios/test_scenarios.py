@@ -26,11 +26,32 @@ PKG = os.path.dirname(os.path.dirname(HERE))
 RUNNER = os.path.join(PKG, 'scripts', 'run_scenario')
 SHORT = 6.5          # simulated seconds of each walking scenario in the test: 2 s in place, 4.5 s walking
 MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part of the segment
-# Speed at gait velocity 1 (walk_probe, README) over max_velocity (config/nimbro_op_sim.yaml): the
-# command's calibrated speed is commanded x this. gait_node has one max_velocity/x for both
-# directions, and backward reaches 0.237 m/s at V~x = -1 against 0.331 forward.
-CALIBRATED = {'forward': 0.331 / 0.33, 'backward': 0.237 / 0.33, 'left': 0.215 / 0.21,
-              'right': 0.214 / 0.21, 'turn_left': 0.767 / 0.76, 'turn_right': 0.765 / 0.76}
+# The command's calibrated speed: commanded x (speed at gait velocity +-1 on its axis / max_velocity),
+# the speed measured here with the shipped config (run_scenario --in-process: 2 s in place, then
+# 6 s at gait velocity +-1, whole strides). max_velocity is calibrated forward, left and
+# counter-clockwise (config/nimbro_op_sim.yaml); gait_node has one max_velocity per axis, so
+# backward, right and clockwise may differ.
+AXIS = {'vx': 'x', 'vy': 'y', 'wz': 'phi'}
+
+
+def calibrated_ratio(axis, sign):
+    import yaml
+    with open(os.path.join(PKG, 'config', 'nimbro_op_sim.yaml')) as f:
+        mv = yaml.safe_load(f)['max_velocity'][AXIS[axis]]
+    tmp = tempfile.mkdtemp(prefix='omni_gait_test_cal_')
+    scenario = os.path.join(tmp, 'cal.yaml')
+    with open(scenario, 'w') as f:
+        yaml.safe_dump({'duration': 8.0, 'commands': [{'at': 0.0, 'walk_in_place': True},
+                                                      {'at': 2.0, axis: sign * mv}]}, f)
+    report = os.path.join(tmp, 'cal.json')
+    p, _ = run(scenario, report, '--in-process')
+    assert p.returncode == 0, 'calibration run failed:\n%s\n%s' % (p.stdout, p.stderr)
+    with open(report) as f:
+        r = json.load(f)
+    assert not r['fell'], 'fell at gait velocity %+d on %s' % (sign, axis)
+    return sign * r['segments'][1]['steady'][axis] / mv
+
+
 # Wall-clock figures differ from run to run; everything else in the report must not.
 WALL_KEYS = ('wall_time', 'real_time_factor', 'startup_time')
 
@@ -60,10 +81,12 @@ class Walk(unittest.TestCase):
         self.assertEqual(len(r['segments']), 2)
         self.assertTrue(r['segments'][0]['command']['walk_in_place'])
         seg = r['segments'][1]
-        expected = commanded * min(1.0, CALIBRATED[name])
-        print('%s: %s commanded %.3f, calibrated %.3f, steady %.3f, mean %.3f, fell %s, %.1f s sim in %.1f s '
-              'wall (%.1f s total)' % (name, axis, commanded, expected, seg['steady'][axis], seg['achieved'][axis],
-                                      r['fell'], r['sim_time'], r['wall_time'], wall))
+        ratio = calibrated_ratio(axis, 1 if commanded > 0 else -1)
+        expected = commanded * min(1.0, ratio)
+        print('%s: %s commanded %.3f, speed at gait velocity 1 / max_velocity %.3f, calibrated %.3f, steady %.3f, '
+              'mean %.3f, fell %s, %.1f s sim in %.1f s wall (%.1f s total)' % (
+                  name, axis, commanded, ratio, expected, seg['steady'][axis], seg['achieved'][axis], r['fell'],
+                  r['sim_time'], r['wall_time'], wall))
         self.assertFalse(r['fell'], '%s: fell at %s s' % (name, r['fall_time']))
         self.assertAlmostEqual(r['sim_time'], SHORT, places=6)
         self.assertEqual(seg['command'][axis], commanded)
