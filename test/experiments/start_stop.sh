@@ -1,11 +1,11 @@
 #!/bin/bash
 # 20 start/stop cycles (walk_probe, open loop): V~ = (vx, vy, vphi) for WALK s, then stop for STOP s, 20 times.
 #   test/experiments/start_stop.sh [extra walk_probe options, e.g. --soft-start]
-# env: WALK_PROBE (default /tmp/ws_exp/devel/lib/omni_gait/walk_probe), CMDS (default "1,0,0 0.5,0,0"),
+# env: WALK_PROBE (default: the workspace of scripts/setup.sh), CMDS (default "1,0,0 0.5,0,0"),
 #      STOPS (default "1.5 2 2.3 2.5 3"), WALK (default 3)
 set -u
 here=$(cd "$(dirname "$0")" && pwd); pkg=$(cd "$here/../.." && pwd)
-wp=${WALK_PROBE:-/tmp/ws_exp/devel/lib/omni_gait/walk_probe}
+wp=${WALK_PROBE:-$(source "$pkg/scripts/common.sh" && echo "$omni_gait_ws")/devel/lib/omni_gait/walk_probe}
 for cmd in ${CMDS:-1,0,0 0.5,0,0}; do
   for stop in ${STOPS:-1.5 2 2.3 2.5 3}; do
     args=""; for i in $(seq 20); do args="$args --segment $cmd,${WALK:-3} --segment stop,$stop"; done
