@@ -1,9 +1,12 @@
 # tune_gait spec of the shipped parameter set config/nimbro_op_sim.yaml: omnidirectional walking
-# (forward, backward, sideways, turning, curves, starts and stops, pushes, the 2 cm board) of the
-# simulated robot, compliant servos (slope 32), open loop. Run from the repository root:
+# (forward, backward, sideways, turning, curves, starts and stops, pushes) of the simulated robot,
+# compliant servos (slope 32), open loop. The 2 cm board is not among the scenarios: in the first
+# search (tune/nimbro_op_sim_with_board.yaml, 135 trials) no trial crossed it, so it only added
+# noise; this search starts from that study's 25 best trials (warm_start). Run from the repository
+# root (after tune/nimbro_op_sim_with_board.yaml, for the warm start):
 #   source scripts/env.sh && rosrun omni_gait tune_gait tune/nimbro_op_sim.yaml
 # The start config is the hand-tuned set of issue 5 (config/nimbro_op_sim_hand.yaml).
-study: nimbro_op_sim
+study: nimbro_op_sim_final
 storage: nimbro_op_sim.db            # SQLite next to this file (git-ignored); or postgresql://...
 start_config: ../config/nimbro_op_sim_hand.yaml
 parameters:
@@ -49,9 +52,9 @@ scenarios:                           # the walking issue's scenario files, short
   - {file: ../test/scenarios/push_backward.yaml}
   - {file: ../test/scenarios/push_left.yaml}
   - {file: ../test/scenarios/push_right.yaml}
-  - {file: ../test/scenarios/board.yaml}
 objective: {speed: 1.0, overshoot: 0.5, fall: 3.0, tilt: 0.5, heading: 0.5}
-trials: 400
+trials: 300
+warm_start: {study: nimbro_op_sim, storage: nimbro_op_sim_with_board.db, best: 25}
 workers: 2
 backend: in-process
 seed: 1

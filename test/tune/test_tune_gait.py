@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """Tests of tune_gait (scripts/tune_gait), small searches on short scenarios (in-process backend).
 
-    test_tune_gait.py search      a deliberately bad start config (Table I's step height C8 = 0.3,
-                                  which falls) is improved by an 8-trial search; outputs; failed trials
+    test_tune_gait.py search      a deliberately bad start config (Table I's step height and
+                                  frequency, which falls) is improved by an 8-trial search; outputs; failed trials
     test_tune_gait.py resume      a search interrupted like Ctrl-C keeps its trials and finishes when
                                   run again; the interrupted trial is run again; trial determinism
     test_tune_gait.py spec        malformed specs: exit status 2, one line naming the field, nothing run
@@ -49,11 +49,13 @@ def scenario(tmp, duration=5.0):
 
 
 def bad_start(tmp):
-    """The shipped start config with Table I's step height: falls within 2 s."""
+    """The hand-tuned config with Table I's step height and step frequency (C8, C9, C25): falls
+    within 4 s (C8 0.07-0.15 with the rest walks)."""
     with open(START) as f:
         cfg = yaml.safe_load(f)
     cfg['C8'] = 0.3
     cfg['C9'] = 0.12
+    cfg['C25'] = 0.09
     return write(os.path.join(tmp, 'bad_start.yaml'), cfg)
 
 
@@ -85,7 +87,7 @@ class Search(unittest.TestCase):
             'study': 'improve', 'storage': 'improve.db', 'start_config': bad_start(tmp),
             'parameters': {'C8': {'low': 0.06, 'high': 0.3, 'why': 'step height'}},
             'scenarios': [{'file': scenario(tmp)}], 'trials': 8, 'workers': 2, 'seed': 3,
-            'calibrate': ['x'], 'verify': 'none', 'output': 'out'})
+            'verify': 'none', 'output': 'out'})
         p, wall = run(spec)
         print(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
@@ -120,13 +122,8 @@ class Search(unittest.TestCase):
         cfg = yaml.safe_load(text)
         self.assertAlmostEqual(cfg['C8'], best['params']['C8'], places=5)
         self.assertIn('tuned in [0.06, 0.3], start 0.3, Table I 0.3: step height', text)
-        # max_velocity/x calibrated in the best trial (its speed at gait velocity 1), y and phi as started.
-        cal = best['scenarios']['_calibration']['x']
-        self.assertGreater(cal, 0.1)
-        self.assertAlmostEqual(cfg['max_velocity']['x'], cal, places=5)
-        self.assertEqual((cfg['max_velocity']['y'], cfg['max_velocity']['phi']), (0.21, 0.76))
-        self.assertIn('calibrated: the speed at gait velocity 1', text)
-        self.assertIsNone(start['scenarios']['_calibration']['x'])   # the start config falls at gait velocity 1
+        self.assertIn('C25: 0.09', text)
+        self.assertEqual(cfg['max_velocity'], {'x': 0.33, 'y': 0.21, 'phi': 0.76})   # as started
         gp = subprocess.run(['rosrun', 'omni_gait', 'gait_pattern', '--config', best_yaml, '--ticks', '3'],
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env())
         self.assertEqual(gp.returncode, 0, gp.stderr)
@@ -138,6 +135,21 @@ class Search(unittest.TestCase):
         for name in ('history.png', 'importances.png'):
             self.assertGreater(os.path.getsize(os.path.join(out, name)), 5000, name)
         self.assertEqual({r['worker'].split('/')[-1] for r in rows}, {'0', '1'}, 'both workers ran trials')
+
+        # warm_start: a second study first scores the first study's 2 best trials again.
+        spec2 = write(os.path.join(tmp, 'spec2.yaml'), {
+            'study': 'warm', 'storage': 'warm.db', 'start_config': bad_start(tmp),
+            'parameters': {'C8': {'low': 0.06, 'high': 0.3}}, 'scenarios': [{'file': scenario(tmp)}],
+            'trials': 3, 'workers': 1, 'warm_start': {'study': 'improve', 'storage': 'improve.db', 'best': 2},
+            'verify': 'none', 'output': 'out2'})
+        p2, _ = run(spec2)
+        self.assertEqual(p2.returncode, 0, p2.stderr)
+        first = sorted((t for t in study_trials(os.path.join(tmp, 'improve.db'), 'improve') if t.value is not None),
+                       key=lambda t: -t.value)[:2]
+        warm = {t.number: t for t in study_trials(os.path.join(tmp, 'warm.db'), 'warm')}
+        self.assertEqual(warm[0].params, {'C8': 0.3})
+        self.assertEqual([warm[1].params, warm[2].params], [first[0].params, first[1].params])
+        self.assertEqual([warm[1].value, warm[2].value], [first[0].value, first[1].value])   # same scenario: same score
 
     def test_failed_trials_do_not_stop_the_search(self):
         # C6 must stay <= C1 (0.02): most samples of [0, 0.5] are refused by the engine's validation.
@@ -170,7 +182,7 @@ class Resume(unittest.TestCase):
             'study': 'resume', 'storage': db, 'start_config': START,
             'parameters': {'C17': {'low': 0.03, 'high': 0.05}, 'C25': {'low': 0.065, 'high': 0.085}},
             'scenarios': [{'file': scenario(tmp, 6.0)}], 'trials': 6, 'workers': 1, 'seed': 5,
-            'verify': 'none', 'output': 'out'})
+            'calibrate': ['x'], 'verify': 'none', 'output': 'out'})
         # Like Ctrl-C in a terminal: SIGINT to the process group, once 2 trials are done.
         proc = subprocess.Popen([sys.executable, TUNE, spec], stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                 universal_newlines=True, env=env(), start_new_session=True)
@@ -216,6 +228,21 @@ class Resume(unittest.TestCase):
             self.assertEqual(again[0].state.name, 'COMPLETE')
         self.assertEqual(sum(1 for t in after.values() if t.user_attrs.get('start_config')
                              and t.state.name == 'COMPLETE'), 1)
+
+        # max_velocity/x calibrated in each trial (its speed at gait velocity 1); best.yaml has the
+        # best trial's, y and phi as started.
+        with open(os.path.join(tmp, 'out', 'summary.json')) as f:
+            best = json.load(f)['best']
+        with open(os.path.join(tmp, 'out', 'best.yaml')) as f:
+            text = f.read()
+        cfg = yaml.safe_load(text)
+        cal = best['scenarios']['_calibration']['x']
+        self.assertGreater(cal, 0.2)
+        self.assertAlmostEqual(cfg['max_velocity']['x'], cal, places=5)
+        self.assertEqual((cfg['max_velocity']['y'], cfg['max_velocity']['phi']), (0.21, 0.76))
+        self.assertIn('calibrated: the speed at gait velocity 1', text)
+        self.assertEqual(len({t.user_attrs['scenarios']['_calibration']['x'] for t in after.values()
+                              if t.state.name == 'COMPLETE'}) > 1, True, 'calibration does not depend on the trial')
 
         # Determinism: a trial's parameters scored again give the same score, to the last bit.
         tune = load_tune()
@@ -299,6 +326,9 @@ class Spec(unittest.TestCase):
 
     def test_bad_trials(self):
         self.bad(lambda s, t: s.update(trials=0), 'trials')
+
+    def test_warm_start_from_itself(self):
+        self.bad(lambda s, t: s.update(storage='x.db', warm_start={'study': 'bad', 'storage': 'x.db'}), 'warm_start')
 
     def test_bad_backend(self):
         self.bad(lambda s, t: s.update(backend='gazebo'), 'backend')
