@@ -53,7 +53,7 @@ scenarios:                           # the walking issue's scenario files, short
   - {file: ../test/scenarios/push_left.yaml}
   - {file: ../test/scenarios/push_right.yaml}
 objective: {speed: 1.0, overshoot: 0.5, fall: 3.0, tilt: 0.5, heading: 0.5}
-trials: 300
+trials: 165
 warm_start: {study: nimbro_op_sim, storage: nimbro_op_sim_with_board.db, best: 25}
 workers: 2
 backend: in-process
