@@ -21,7 +21,7 @@ from omni_gait.msg import GaitState  # noqa: E402
 
 NODE = '/gait_node'
 C25 = 0.09       # Table I: phase step per T0 = 0.01 s at zero velocity [rad]
-TIMEOUT = 0.5    # ~cmd_timeout
+TIMEOUT = 1.5    # ~cmd_timeout (gait_node_sim_time.test): longer than a start takes (the first steps in place, Cs0 + Cs1 of phase, 0.87 s with Table I)
 
 
 class SimTimeTest(unittest.TestCase):

@@ -26,12 +26,13 @@ PKG = os.path.dirname(os.path.dirname(HERE))
 RUNNER = os.path.join(PKG, 'scripts', 'run_scenario')
 SHORT = 6.5          # simulated seconds of each walking scenario in the test: 2 s in place, 4.5 s walking
 MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part of the segment
-# The command's calibrated speed: commanded x (speed at gait velocity +-1 on its axis / max_velocity),
-# the speed measured here with the shipped config (run_scenario --in-process: 2 s in place, then
-# 6 s at gait velocity +-1, whole strides). max_velocity is calibrated forward, left and
-# counter-clockwise (config/nimbro_op_sim.yaml); gait_node has one max_velocity per axis, so
-# backward, right and clockwise may differ.
+# The command's calibrated speed: commanded x (speed at gait velocity +-0.8 on its axis / (0.8 x
+# max_velocity)), the speed measured here with the shipped config (run_scenario --in-process: 2 s in
+# place, then 6 s, whole strides). max_velocity is calibrated forward, left and counter-clockwise at
+# gait velocity 1 (config/nimbro_op_sim.yaml); gait_node has one max_velocity per axis, so backward,
+# right and clockwise may differ. 0.8, not 1: backward at gait velocity -1 falls (README).
 AXIS = {'vx': 'x', 'vy': 'y', 'wz': 'phi'}
+CAL_LEVEL = 0.8
 
 
 def calibrated_ratio(axis, sign):
@@ -42,14 +43,14 @@ def calibrated_ratio(axis, sign):
     scenario = os.path.join(tmp, 'cal.yaml')
     with open(scenario, 'w') as f:
         yaml.safe_dump({'duration': 8.0, 'commands': [{'at': 0.0, 'walk_in_place': True},
-                                                      {'at': 2.0, axis: sign * mv}]}, f)
+                                                      {'at': 2.0, axis: sign * CAL_LEVEL * mv}]}, f)
     report = os.path.join(tmp, 'cal.json')
     p, _ = run(scenario, report, '--in-process')
     assert p.returncode == 0, 'calibration run failed:\n%s\n%s' % (p.stdout, p.stderr)
     with open(report) as f:
         r = json.load(f)
-    assert not r['fell'], 'fell at gait velocity %+d on %s' % (sign, axis)
-    return sign * r['segments'][1]['steady'][axis] / mv
+    assert not r['fell'], 'fell at gait velocity %+g on %s' % (sign * CAL_LEVEL, axis)
+    return sign * r['segments'][1]['steady'][axis] / (CAL_LEVEL * mv)
 
 
 # Wall-clock figures differ from run to run; everything else in the report must not.
@@ -83,7 +84,7 @@ class Walk(unittest.TestCase):
         seg = r['segments'][1]
         ratio = calibrated_ratio(axis, 1 if commanded > 0 else -1)
         expected = commanded * min(1.0, ratio)
-        print('%s: %s commanded %.3f, speed at gait velocity 1 / max_velocity %.3f, calibrated %.3f, steady %.3f, '
+        print('%s: %s commanded %.3f, speed at gait velocity 0.8 / (0.8 max_velocity) %.3f, calibrated %.3f, steady %.3f, '
               'mean %.3f, fell %s, %.1f s sim in %.1f s wall (%.1f s total)' % (
                   name, axis, commanded, ratio, expected, seg['steady'][axis], seg['achieved'][axis], r['fell'],
                   r['sim_time'], r['wall_time'], wall))
@@ -148,8 +149,8 @@ class Determinism(unittest.TestCase):
 
 class Backends(unittest.TestCase):
     """run_scenario --in-process (walk_probe, what tune_gait searches with) against the ROS nodes: the
-    same schedule, URDF, limits and servo model give the same motion (a few physics-step differences
-    in how sim_node and walk_probe order a push; measured 1e-6 m before the push, < 2 mm after)."""
+    same schedule, URDF, limits, start pose (the config's halt pose) and servo model give the same
+    motion (measured: the ground truth agrees to 5e-6 m per tick, push included)."""
 
     def test_in_process_matches_ros(self):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_backends_')
@@ -166,22 +167,17 @@ class Backends(unittest.TestCase):
         print('final pose ros %s | in-process %s' % (a['final_pose'], b['final_pose']))
         self.assertEqual(a['fell'], b['fell'])
         self.assertEqual(a['sim_time'], b['sim_time'])
-        for k in ('x', 'y'):
-            self.assertAlmostEqual(a['final_pose'][k], b['final_pose'][k], delta=0.005, msg=k)
-        self.assertAlmostEqual(a['final_pose']['yaw'], b['final_pose']['yaw'], delta=0.01)
-        self.assertAlmostEqual(a['max_tilt'], b['max_tilt'], delta=0.005)
+        for k in ('x', 'y', 'yaw'):
+            self.assertAlmostEqual(a['final_pose'][k], b['final_pose'][k], delta=1e-4, msg=k)
+        self.assertAlmostEqual(a['max_tilt'], b['max_tilt'], delta=1e-4)
         self.assertEqual(len(a['segments']), len(b['segments']))
         for sa, sb in zip(a['segments'], b['segments']):
             self.assertEqual(sa['command'], sb['command'])
             self.assertEqual(sa['start'], sb['start'])
+            self.assertEqual(sa['halted_at'], sb['halted_at'])
             for k in ('vx', 'vy', 'wz'):
-                self.assertAlmostEqual(sa['achieved'][k], sb['achieved'][k], delta=0.005,
+                self.assertAlmostEqual(sa['achieved'][k], sb['achieved'][k], delta=1e-4,
                                        msg='segment %d %s' % (sa['index'], k))
-        # Before the push (segments 0 and 1) the two are the same to the report's rounding.
-        for sa, sb in zip(a['segments'][:2], b['segments'][:2]):
-            for k in ('vx', 'vy', 'wz'):
-                self.assertAlmostEqual(sa['achieved'][k], sb['achieved'][k], delta=1e-5)
-        self.assertEqual(a['segments'][-1]['halted_at'] is None, b['segments'][-1]['halted_at'] is None)
         self.assertAlmostEqual(a['tracking']['rms'], b['tracking']['rms'], delta=0.002)
         self.assertEqual([p['applied_at'] for p in a['pushes']], [p['applied_at'] for p in b['pushes']])
 
