@@ -3,7 +3,7 @@
 halted and for how long before the restart, and the trunk sway (roll, pitch, lateral speed vy) at the restart.
   /usr/bin/python3 test/experiments/start_stop_analyze.py TRACE.csv   (odd segments are the stops)
 """
-import csv, sys, math
+import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 segs = {}
 for r in rows: segs.setdefault(int(r['segment']), []).append(r)

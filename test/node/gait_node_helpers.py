@@ -1,5 +1,6 @@
 """Shared helpers of the gait node's rostests: a monitor of the node's outputs, condition waits,
-and the halt pose computed from the gait parameters (gait-equations.md, Leg Interface)."""
+the start of a node under use_sim_time, and the halt pose computed from the gait parameters
+(gait-equations.md, Leg Interface)."""
 import collections
 import math
 import threading
@@ -7,6 +8,7 @@ import time
 
 import rospy
 from geometry_msgs.msg import Twist
+from rosgraph_msgs.msg import Clock
 from nav_msgs.msg import Odometry
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import JointState
@@ -42,6 +44,20 @@ def wait_for(predicate, timeout, step=0.005):
         if v or time.time() > end or rospy.is_shutdown():
             return v
         time.sleep(step)
+
+
+def start_sim_time(node, t):
+    """For a gait node under use_sim_time driven by the test: a /clock publisher and a Monitor,
+    once the node listens to /clock, published the joint_targets of the first clock time `t` and
+    subscribed to cmd_vel. Returns (clock_pub, monitor)."""
+    clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
+    mon = Monitor(node)
+    # Before the first /clock the node waits; after it, it ticks once per clock step.
+    assert wait_for(lambda: clock_pub.get_num_connections() >= 2, 20.0), 'node not on /clock'
+    clock_pub.publish(Clock(clock=t))
+    assert wait_for(lambda: mon.last_joints() is not None, 20.0), 'no joint_targets'
+    assert wait_for(lambda: mon.cmd_pub.get_num_connections() > 0, 10.0)
+    return clock_pub, mon
 
 
 class Monitor(object):

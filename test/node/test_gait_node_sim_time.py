@@ -15,7 +15,7 @@ from rosgraph_msgs.msg import Clock
 from std_srvs.srv import SetBool
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gait_node_helpers import Monitor, wait_for  # noqa: E402
+from gait_node_helpers import start_sim_time, wait_for  # noqa: E402
 
 from omni_gait.msg import GaitState  # noqa: E402
 
@@ -29,14 +29,8 @@ class SimTimeTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('test_gait_node_sim_time')
-        cls.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
-        cls.mon = Monitor(NODE)
         cls.t = rospy.Time(100, 0)
-        # Before the first /clock the node waits; after it, it ticks once per clock step.
-        assert wait_for(lambda: cls.clock_pub.get_num_connections() >= 2, 20.0), 'node not on /clock'
-        cls.publish_clock(cls.t)
-        assert wait_for(lambda: cls.mon.last_joints() is not None, 20.0), 'no joint_targets'
-        assert wait_for(lambda: cls.mon.cmd_pub.get_num_connections() > 0, 10.0)
+        cls.clock_pub, cls.mon = start_sim_time(NODE, cls.t)
         rospy.wait_for_service(NODE + '/walk_in_place', 10.0)
         cls.walk_in_place = rospy.ServiceProxy(NODE + '/walk_in_place', SetBool)
 

@@ -8,7 +8,6 @@ import io
 import os
 import subprocess
 import sys
-import time
 import unittest
 
 import rospkg
@@ -18,7 +17,7 @@ from rosgraph_msgs.msg import Clock
 from roslib.packages import find_node
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from gait_node_helpers import LEG, Monitor, wait_for  # noqa: E402
+from gait_node_helpers import LEG, start_sim_time, wait_for  # noqa: E402
 
 from omni_gait.msg import GaitState  # noqa: E402
 
@@ -32,13 +31,8 @@ class ValuesTest(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         rospy.init_node('test_gait_node_values')
-        cls.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10)
-        cls.mon = Monitor(NODE)
         cls.t = rospy.Time(10, 0)
-        assert wait_for(lambda: cls.clock_pub.get_num_connections() >= 2, 20.0), 'node not on /clock'
-        cls.clock_pub.publish(Clock(clock=cls.t))
-        assert wait_for(lambda: cls.mon.last_joints() is not None, 20.0), 'no joint_targets'
-        assert wait_for(lambda: cls.mon.cmd_pub.get_num_connections() > 0, 10.0)
+        cls.clock_pub, cls.mon = start_sim_time(NODE, cls.t)
 
     def step(self):
         ValuesTest.t = self.t + rospy.Duration(0, 10000000)
