@@ -94,6 +94,41 @@ void BM_EngineTickDistribution(benchmark::State& state) {
 }
 BENCHMARK(BM_EngineTickDistribution)->Iterations(3)->Unit(benchmark::kMillisecond);
 
+// The tick's floor: only the trigonometry a tick cannot avoid, as the tick evaluates it (issue 14):
+// per leg asin (eq. (9), pitch'), atan (eq. (9), roll') and acos (eq. (2)) from libm, the twelve
+// sines and cosines of the leg angles together (detail::sinCosN<6>), and four phase sines (sin tau,
+// the two hip swing terms of eq. (17), one swing cosine of eq. (11)); arguments from a table of
+// 1024 in the tick's ranges so nothing is folded. The tick's ratio to this is the goal's measure.
+void BM_TrigFloor(benchmark::State& state) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-0.4, 0.4);
+  struct Args {
+    double angles[6], phases[4], asin_x[2], atan_x[2], acos_x[2];
+  };
+  std::vector<Args> args(1024);
+  for (auto& a : args) {
+    for (double& x : a.angles) x = u(rng);
+    for (double& x : a.phases) x = 3.9 * u(rng);
+    for (int k = 0; k < 2; ++k) {
+      a.asin_x[k] = u(rng);
+      a.atan_x[k] = u(rng);
+      a.acos_x[k] = 1.0 - (0.25 + 0.5 * u(rng));
+    }
+  }
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Args& a = args[k++ & 1023];
+    double s[6], c[6];
+    omni_gait::detail::sinCosN<6>(a.angles, s, c);
+    double sum = 0.0;
+    for (int i = 0; i < 6; ++i) sum += s[i] + c[i];
+    for (int i = 0; i < 4; ++i) sum += omni_gait::detail::sinPhase(a.phases[i]);
+    for (int i = 0; i < 2; ++i) sum += std::asin(a.asin_x[i]) + std::atan(a.atan_x[i]) + std::acos(a.acos_x[i]);
+    benchmark::DoNotOptimize(sum);
+  }
+}
+BENCHMARK(BM_TrigFloor);
+
 // Leg Interface alone, with a yaw (worst case).
 void BM_LegInterface(benchmark::State& state) {
   std::mt19937 rng(7);

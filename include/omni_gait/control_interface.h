@@ -17,11 +17,16 @@ namespace omni_gait {
 
 /// p-norm ||v||_p = (|vx|^p + |vy|^p + |vphi|^p)^(1/p), computed scaled by max |v_i| so that
 /// huge finite inputs do not overflow. p > 0.
+/// The largest component's term is 1 and a zero component's 0, exactly what pow returns for
+/// them, without the call.
 inline double pNorm(const Eigen::Vector3d& v, double p) {
   const double m = v.cwiseAbs().maxCoeff();
   if (!(m > 0.0)) return 0.0;
-  const double s = std::pow(std::fabs(v.x()) / m, p) + std::pow(std::fabs(v.y()) / m, p) +
-                   std::pow(std::fabs(v.z()) / m, p);
+  auto term = [&](double a) {
+    const double r = std::fabs(a) / m;
+    return r == 1.0 ? 1.0 : r == 0.0 ? 0.0 : std::pow(r, p);
+  };
+  const double s = term(v.x()) + term(v.y()) + term(v.z());
   return m * std::pow(s, 1.0 / p);
 }
 

@@ -488,32 +488,37 @@ class GaitEngine {
     } else if (hip_first) {
       hip_start = hip - c.Cs2 * (1.0 - blend_);
     }
-    LegParams params[2];
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
       const double sigma = legSign(side);
       const double t = legPhase(tau, side);
       const double gamma = swingGamma(c, t);
-      const LegParams halt = haltPosition(c, sigma);
-      LegParams p = halt;
+      // Each case writes the leg's parameters once, straight into the output (a halt pose
+      // copied as a whole after its fields were stored one by one stalls the store buffer).
+      LegParams& p = out.leg_params[s];
       if (shifting) {
+        p = haltPosition(c, sigma);
         p.leg_roll += hip_start;
       } else if (blend_ >= 1.0) {
         p = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
       } else if (blend_ > 0.0 || hip_first) {
+        const LegParams halt = haltPosition(c, sigma);
         const LegParams full = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
         const double hip_in = hip_first ? hip : 0.0;  // shifted in before the lift, not blended
         p.eta = halt.eta + blend_ * (full.eta - halt.eta);
         p.leg_roll = halt.leg_roll + hip_start + blend_ * (full.leg_roll - halt.leg_roll - hip_in);
         p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
         p.leg_yaw = halt.leg_yaw + blend_ * (full.leg_yaw - halt.leg_yaw);
+        p.foot_roll = halt.foot_roll;
+        p.foot_pitch = halt.foot_pitch;
+      } else {
+        p = haltPosition(c, sigma);
       }
       if (feedback_on_) applyFeedback(gamma, side == Side::kRight ? sin_tau : -sin_tau, &p);
-      params[s] = p;
-      out.leg_params[s] = p;
 
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
-      ArmParams a = arm_halt;
+      ArmParams& a = out.arm_params[s];
+      a = arm_halt;
       if (!options_.pure && blend_ > 0.0) {
         const ArmParams full = armPattern(options_.arms, gamma, V, sigma);
         a.pitch = arm_halt.pitch + blend_ * (full.pitch - arm_halt.pitch);
@@ -522,13 +527,9 @@ class GaitEngine {
         a.pitch += blend_ * feedback_.arm_pitch;
         a.roll += blend_ * feedback_.arm_roll;
       }
-      out.arm_params[s] = a;
       out.arms[s] = armInterface(a, arm_fold_);
     }
-    LegJoints legs[2];
-    legInterfaces(params, options_.geometry, legs);
-    out.legs[0] = legs[0];
-    out.legs[1] = legs[1];
+    legInterfaces(out.leg_params, options_.geometry, out.legs);
 
     if (!options_.pure) {
       // Joint limits, then the continuity guarantee: no joint faster than its bound
@@ -539,13 +540,23 @@ class GaitEngine {
       // joint being clamped alone.
       double q[kJoints];
       flatten(out, q);
-      for (int i = 0; i < kJoints; ++i) q[i] = std::min(std::max(q[i], lower_[i]), upper_[i]);
+      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes.
+      for (int i = 0; i < kJoints; ++i) {
+        const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
+        q[i] = upper_[i] < lo ? upper_[i] : lo;
+      }
       // With feedback, and after it until the joints are back within the bound without it (a
       // joint whose own pattern does not move, such as an arm without swing, would otherwise stay
       // where the last correction left it), the bound is feedbackSpeed().
       const bool feedback_bound = feedback_on_ || feedback_tail_;
       bool within_plain = true;  // every step within the bound without feedback
-      if (have_previous_) {
+      // Without feedback, a tick whose every step is within its bound (the common case: the
+      // bound is the pattern's own speed) changes nothing below; one vectorized pass tells.
+      bool any_beyond = feedback_bound;
+      if (have_previous_ && !feedback_bound) {
+        for (int i = 0; i < kJoints; ++i) any_beyond |= std::fabs(q[i] - previous_[i]) > max_speed_flat_[i] * dt;
+      }
+      if (have_previous_ && any_beyond) {
         for (const Limb& limb : kLimbs) {
           double ratio = 1.0;  // largest step / allowed step over the limb's joints
           for (int i = limb.first; i < limb.first + limb.count; ++i) {

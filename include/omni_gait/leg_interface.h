@@ -7,6 +7,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "omni_gait/detail/fast_trig.h"
@@ -141,7 +142,8 @@ inline LegJoints legInterface(const LegParams& in, const LegGeometry& geo = LegG
 
 /// Leg Interface of both legs, eqs. (1)-(9): the same as two legInterface() calls, with the
 /// twelve sines and cosines of the leg angles evaluated together (vectorized).
-inline void legInterfaces(const LegParams (&in)[2], const LegGeometry& geo, LegJoints (&out)[2]) {
+inline void legInterfaces(const std::array<LegParams, 2>& in, const LegGeometry& geo,
+                          std::array<LegJoints, 2>& out) {
   const double x[6] = {in[0].leg_pitch, in[0].leg_roll, in[0].leg_yaw,
                        in[1].leg_pitch, in[1].leg_roll, in[1].leg_yaw};
   double s[6], c[6];
