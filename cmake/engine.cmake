@@ -26,6 +26,7 @@ if(CATKIN_ENABLE_TESTING)
     test/engine/test_properties.cpp
     test/engine/test_continuity.cpp
     test/engine/test_feedback.cpp
+    test/engine/test_start_stop.cpp
     test/engine/alloc_counter.cpp)
   target_link_libraries(test_engine omni_gait_yaml gtest_main)
   target_compile_definitions(test_engine PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

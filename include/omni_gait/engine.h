@@ -3,21 +3,10 @@
 // "Beyond the paper"): a smooth start from and stop into the halt pose, slewed live parameter
 // changes, an arm interface, per-joint limits, and rejection of non-finite input.
 //
-// Start (beyond the paper; parameters Cs0-Cs2 of GaitConfig). Entered at tau = 0 from standing,
-// the paper's pattern lifts the right foot while the hip swing (17) is already ~57 % into its wave
-// and the trunk, at rest, has not moved over the left foot: the robot rolls onto the swing side.
-// A start from the halt pose therefore runs in three stages, all measured in motion phase (so
-// they do not depend on the control rate):
-//   1. hip shift: tau starts at -Cs0; with both feet on the ground (no lift, support kDouble) only
-//      the leg roll moves, along a smoothstep from the halt pose to hipSwing(0) - Cs2 at tau = 0,
-//      shifting the trunk over the left foot;
-//   2. first step: from tau = 0 the hip swing (17) is in full (plus the extra shift Cs2, faded out
-//      linearly), and the rest of the pattern (lift, swings, leans, arms) blends in over pi;
-//   3. steps in place: the gait velocity V is held at exactly zero until the phase is Cs1 past
-//      tau = 0, then slews (21)-(23) towards the command, starting within the tick.
-// A walk request while stopping waits until the stop has ended in the halt pose, so every start
-// begins from standing. With Cs0 = Cs1 = Cs2 = 0 the start is the paper's pattern blended in from
-// tau = 0 with V free from the first tick.
+// step() is the paper's pipeline: the Control Interface (20)-(25), driven by the start/stop state
+// machine (start_stop.h: the start from standing in three stages, Cs0-Cs2, and the stop at a
+// support exchange), then evaluate(): the Motion Pattern (10)-(19) blended with the halt pose,
+// the Leg (1)-(9) and Arm Interfaces, the joint limits and the continuity bound.
 //
 // Balance feedback (beyond the paper, optional, feedback.h): GaitInput::feedback carries
 // corrections (feedback_correction.h) that step() adds between the Motion Pattern and the Leg /
@@ -44,17 +33,9 @@
 #include "omni_gait/leg_interface.h"
 #include "omni_gait/motion_pattern.h"
 #include "omni_gait/phase.h"
+#include "omni_gait/start_stop.h"
 
 namespace omni_gait {
-
-/// What the engine is doing.
-enum class MotionState : std::uint8_t {
-  kHalted = 0,    ///< standing in the halt pose, phase frozen
-  kStarting = 1,  ///< hip shift over Cs0 of motion phase, then the pattern blended in over pi
-  kWalking = 2,   ///< the full pattern
-  kStopping = 3,  ///< last step: the pattern is blended out over pi of motion phase; a walk
-                  ///< request waits until it has ended
-};
 
 /// Which leg carries the robot (support exchange at tau = 0 and tau = +-pi, Sec. III-B2).
 enum class Support : std::uint8_t { kDouble = 0, kRight = 1, kLeft = 2 };
@@ -257,19 +238,10 @@ class GaitEngine {
     updateMaxSpeed();
     bounded_p_ = 0.0;  // recompute (20) on the next tick
     transition_time_ = transition_elapsed_ = 0.0;
-    control_ = ControlState{};
+    motion_.reset(options_.pure);
     last_target_.setZero();
-    if (options_.pure) {
-      state_ = MotionState::kWalking;
-      blend_ = 1.0;
-    } else {
-      state_ = MotionState::kHalted;
-      blend_ = 0.0;
-    }
     have_previous_ = false;
     feedback_tail_ = false;
-    start_progress_ = 0.0;
-    holding_ = false;
   }
 
   /// Validates and slews to `config` (not real-time safe). An invalid set is refused as a whole;
@@ -337,22 +309,7 @@ class GaitEngine {
     } else {
       ++rejected_inputs_;
     }
-    // Balance feedback (feedback_correction.h): only an active, finite correction, outside pure
-    // mode, takes the feedback code path; the offsets are clamped to kMaxFeedbackAngle and the
-    // phase rate change to kMaxFeedbackPhaseRate.
-    feedback_on_ = false;
-    if (input.feedback.active && !options_.pure) {
-      if (isFinite(input.feedback)) {
-        feedback_on_ = true;
-        feedback_ = input.feedback;
-        for (int i = 0; i < FeedbackCorrection::kSize; ++i)
-          feedback_[i] = std::clamp(feedback_[i], -kMaxFeedbackAngle, kMaxFeedbackAngle);
-        feedback_.phase_rate = std::clamp(input.feedback.phase_rate, -kMaxFeedbackPhaseRate, kMaxFeedbackPhaseRate);
-        feedback_.speed_margin = std::max(0.0, input.feedback.speed_margin);
-      } else {
-        ++rejected_feedback_;
-      }
-    }
+    takeFeedback(input.feedback);
     advanceConfig(dt);
     const GaitConfig& c = active_;
     // Eqs. (21)-(24) per T0, scaled by dt / T0; the phase step (24) also by the configuration's
@@ -362,94 +319,20 @@ class GaitEngine {
     const double rate = feedback_on_ ? time_scale_ * (1.0 + feedback_.phase_rate) : time_scale_;
     const bool walk = options_.pure || input.walk;
 
-    // Control Interface, eqs. (20)-(25), and the start/stop state machine.
-    if (state_ == MotionState::kHalted) {
-      if (walk && dt > 0.0) {
-        // Beyond the paper: the start begins Cs0 of motion phase before the first lift (tau = 0)
-        // with the feet on the ground, so that the hip swing can shift the trunk first.
-        state_ = MotionState::kStarting;
-        control_ = ControlState{};
-        control_.tau = c.Cs0 > 0.0 ? wrapPhase(-c.Cs0) : 0.0;
-        blend_ = 0.0;
-        start_progress_ = 0.0;
-        holding_ = true;
-      }
-    }
-    // A walk request while stopping waits until the stop has ended in the halt pose (beyond the
-    // paper: every start then begins from standing, with the weight shift of Cs0).
-    if (state_ != MotionState::kHalted) {
-      const bool slowing = !walk || state_ == MotionState::kStopping;
-      // The p-norm bound (20), computed again only when the command or C21 changed.
+    // Control Interface, eqs. (20)-(25), driven by the start/stop state machine (start_stop.h);
+    // the p-norm bound (20) is computed again only when the command or C21 changed.
+    motion_.step(c, dt, scale, rate, walk, options_.pure, [&]() -> const Eigen::Vector3d& {
       if (!(last_target_ == raw_target_) || c.C21 != bounded_p_) {
         raw_target_ = last_target_;
         bounded_p_ = c.C21;
         bounded_target_ = boundVelocity(raw_target_, c.C21);
       }
-      const Eigen::Vector3d target = slowing ? Eigen::Vector3d::Zero() : bounded_target_;
-      const double tau_before = control_.tau;
-      const Eigen::Vector3d V_before = control_.V;
-      // (21)-(25); outside pure mode (24) is integrated with the trapezoid rule, so the phase in
-      // seconds does not depend on the control rate.
-      double advance = 0.0;
-      if (holding_) {
-        // First steps in place (beyond the paper): V is held at zero (so it is exactly zero and
-        // the phase advances at C25) until the phase is Cs1 past the first lift; the slew towards
-        // the target starts within the tick at that point, for rate independence.
-        const double remaining = c.Cs0 + c.Cs1 - start_progress_;
-        const double held_step = phaseStep(c, control_.V, scale * rate);
-        if (remaining >= held_step) {
-          control_ = advanceControl(control_, Eigen::Vector3d::Zero(), c, scale, true, &advance, rate);
-        } else {
-          const double f = remaining > 0.0 ? remaining / held_step : 0.0;
-          double a_held = 0.0, a_free = 0.0;
-          control_ = advanceControl(control_, Eigen::Vector3d::Zero(), c, scale * f, true, &a_held, rate);
-          control_ = advanceControl(control_, target, c, scale * (1.0 - f), true, &a_free, rate);
-          advance = a_held + a_free;
-          holding_ = false;
-        }
-      } else {
-        control_ = advanceControl(control_, target, c, scale, !options_.pure, &advance, rate);
-      }
-      if (state_ == MotionState::kStarting || holding_) start_progress_ += advance;
-      // Phase passed beyond a support exchange (tau = 0 or the wrap at +-pi) this tick, if any.
-      double past_exchange = -1.0;
-      if (tau_before < 0.0 && control_.tau >= 0.0) past_exchange = control_.tau;
-      if (control_.tau < tau_before) past_exchange = control_.tau + kPi;
-      if (state_ == MotionState::kStarting) {
-        // The pattern is blended in over pi of phase from the first lift.
-        blend_ = std::min(1.0, std::max(0.0, (start_progress_ - c.Cs0) / kPi));
-        if (blend_ >= 1.0) state_ = MotionState::kWalking;
-      }
-      // Stop at this exchange only if V reached zero before the phase reached the exchange
-      // (V is linear within the tick; both as fractions of the tick, for rate independence).
-      if (!walk && state_ == MotionState::kWalking && past_exchange >= 0.0 &&
-          control_.V.isZero(0.0) &&
-          zeroVelocityFraction(V_before, c, scale) <= (advance - past_exchange) / advance) {
-        state_ = MotionState::kStopping;
-        blend_ = 1.0 + advance / kPi - past_exchange / kPi;  // decremented below by `advance`
-        holding_ = false;
-      }
-      if (state_ == MotionState::kStopping) {
-        blend_ = std::max(0.0, blend_ - advance / kPi);
-        if (blend_ <= 0.0) {
-          state_ = MotionState::kHalted;
-          blend_ = 0.0;
-          control_ = ControlState{};  // the next start begins Cs0 before tau = 0
-        }
-      }
-    }
+      return bounded_target_;
+    });
     return evaluate(dt);
   }
 
  private:
-  /// Fraction of the tick after which the slew (21)-(23) brought V from `V` to zero [0..1].
-  static double zeroVelocityFraction(const Eigen::Vector3d& V, const GaitConfig& c, double scale) {
-    const double fx = std::fabs(V.x()) / (c.C22 * scale);
-    const double fy = std::fabs(V.y()) / (c.C23 * scale);
-    const double fz = std::fabs(V.z()) / (c.C24 * scale);
-    return std::min(1.0, std::max({fx, fy, fz}));
-  }
-
   void advanceConfig(double dt) {
     if (transition_elapsed_ >= transition_time_) return;
     transition_elapsed_ = std::min(transition_time_, transition_elapsed_ + dt);
@@ -465,11 +348,32 @@ class GaitEngine {
     }
   }
 
+  /// Balance feedback (feedback_correction.h): only an active, finite correction, outside pure
+  /// mode, takes the feedback code path (sets feedback_on_); the offsets are clamped to
+  /// kMaxFeedbackAngle and the phase rate change to kMaxFeedbackPhaseRate.
+  void takeFeedback(const FeedbackCorrection& in) {
+    feedback_on_ = false;
+    if (!in.active || options_.pure) return;
+    if (!isFinite(in)) {
+      ++rejected_feedback_;
+      return;
+    }
+    feedback_on_ = true;
+    feedback_ = in;
+    for (int i = 0; i < FeedbackCorrection::kSize; ++i)
+      feedback_[i] = std::clamp(feedback_[i], -kMaxFeedbackAngle, kMaxFeedbackAngle);
+    feedback_.phase_rate = std::clamp(in.phase_rate, -kMaxFeedbackPhaseRate, kMaxFeedbackPhaseRate);
+    feedback_.speed_margin = std::max(0.0, in.speed_margin);
+  }
+
   /// Motion Pattern (10)-(19), blended with the halt pose, then Leg / Arm Interface and limits.
   GaitOutput evaluate(double dt) {
     const GaitConfig& c = active_;
-    const Eigen::Vector3d& V = control_.V;
-    const double tau = control_.tau;
+    const Eigen::Vector3d& V = motion_.control().V;
+    const double tau = motion_.control().tau;
+    const MotionState state = motion_.state();
+    const double blend = motion_.blend();
+    const double start_progress = motion_.startProgress();
     GaitOutput out;
     // Phase terms shared by the legs and arms: the hip swing (17) is the same for both legs, and
     // sin of the left leg phase wrap(tau + pi) is -sin(tau).
@@ -479,14 +383,14 @@ class GaitEngine {
     // leg roll moves, along a smoothstep from the halt pose to hipSwing(0) - Cs2; from the first
     // lift (tau = 0) on, the hip swing is in full plus the extra shift -Cs2 fading out with the
     // blend, and the rest of the pattern blends in. With Cs0 = 0 the hip blends in with the rest.
-    const bool shifting = state_ == MotionState::kStarting && start_progress_ < c.Cs0;
-    const bool hip_first = state_ == MotionState::kStarting && c.Cs0 > 0.0;
+    const bool shifting = state == MotionState::kStarting && start_progress < c.Cs0;
+    const bool hip_first = state == MotionState::kStarting && c.Cs0 > 0.0;
     double hip_start = 0.0;  // leg roll of the start beyond the halt pose and the blended pattern
     if (shifting) {
-      const double x = start_progress_ / c.Cs0;
+      const double x = start_progress / c.Cs0;
       hip_start = x * x * (3.0 - 2.0 * x) * (hipSwing(c, 0.0) - c.Cs2);
     } else if (hip_first) {
-      hip_start = hip - c.Cs2 * (1.0 - blend_);
+      hip_start = hip - c.Cs2 * (1.0 - blend);
     }
     for (int s = 0; s < 2; ++s) {
       const Side side = static_cast<Side>(s);
@@ -499,16 +403,16 @@ class GaitEngine {
       if (shifting) {
         p = haltPosition(c, sigma);
         p.leg_roll += hip_start;
-      } else if (blend_ >= 1.0) {
+      } else if (blend >= 1.0) {
         p = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
-      } else if (blend_ > 0.0 || hip_first) {
+      } else if (blend > 0.0 || hip_first) {
         const LegParams halt = haltPosition(c, sigma);
         const LegParams full = sumPrimitives(c, t, side == Side::kRight ? sin_tau : -sin_tau, gamma, hip, V, sigma);
         const double hip_in = hip_first ? hip : 0.0;  // shifted in before the lift, not blended
-        p.eta = halt.eta + blend_ * (full.eta - halt.eta);
-        p.leg_roll = halt.leg_roll + hip_start + blend_ * (full.leg_roll - halt.leg_roll - hip_in);
-        p.leg_pitch = halt.leg_pitch + blend_ * (full.leg_pitch - halt.leg_pitch);
-        p.leg_yaw = halt.leg_yaw + blend_ * (full.leg_yaw - halt.leg_yaw);
+        p.eta = halt.eta + blend * (full.eta - halt.eta);
+        p.leg_roll = halt.leg_roll + hip_start + blend * (full.leg_roll - halt.leg_roll - hip_in);
+        p.leg_pitch = halt.leg_pitch + blend * (full.leg_pitch - halt.leg_pitch);
+        p.leg_yaw = halt.leg_yaw + blend * (full.leg_yaw - halt.leg_yaw);
         p.foot_roll = halt.foot_roll;
         p.foot_pitch = halt.foot_pitch;
       } else {
@@ -519,13 +423,13 @@ class GaitEngine {
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
       ArmParams& a = out.arm_params[s];
       a = arm_halt;
-      if (!options_.pure && blend_ > 0.0) {
+      if (!options_.pure && blend > 0.0) {
         const ArmParams full = armPattern(options_.arms, gamma, V, sigma);
-        a.pitch = arm_halt.pitch + blend_ * (full.pitch - arm_halt.pitch);
+        a.pitch = arm_halt.pitch + blend * (full.pitch - arm_halt.pitch);
       }
       if (feedback_on_) {
-        a.pitch += blend_ * feedback_.arm_pitch;
-        a.roll += blend_ * feedback_.arm_roll;
+        a.pitch += blend * feedback_.arm_pitch;
+        a.roll += blend * feedback_.arm_roll;
       }
       out.arms[s] = armInterface(a, arm_fold_);
     }
@@ -578,9 +482,9 @@ class GaitEngine {
     }
     out.tau = tau;
     out.V = V;
-    out.blend = blend_;
-    out.state = state_;
-    out.support = state_ == MotionState::kHalted || shifting ? Support::kDouble
+    out.blend = blend;
+    out.state = state;
+    out.support = state == MotionState::kHalted || shifting ? Support::kDouble
                   : tau <= 0.0                   ? Support::kRight
                                                  : Support::kLeft;
     out.rejected_inputs = rejected_inputs_;
@@ -597,11 +501,12 @@ class GaitEngine {
   /// beyond).
   void applyFeedback(double gamma, double sin_t, LegParams* p) const {
     const FeedbackCorrection& f = feedback_;
+    const double blend = motion_.blend();
     const double support = std::max(0.0, -sin_t);
-    p->foot_pitch += blend_ * (f.foot_pitch + support * f.support_foot_pitch);
-    p->foot_roll += blend_ * (f.foot_roll + support * f.support_foot_roll);
-    double d_pitch = blend_ * (f.leg_pitch + gamma * f.step_sagittal);
-    double d_roll = blend_ * (f.leg_roll - gamma * f.step_lateral);
+    p->foot_pitch += blend * (f.foot_pitch + support * f.support_foot_pitch);
+    p->foot_roll += blend * (f.foot_roll + support * f.support_foot_roll);
+    double d_pitch = blend * (f.leg_pitch + gamma * f.step_sagittal);
+    double d_roll = blend * (f.leg_roll - gamma * f.step_lateral);
     const double min_cos = std::cos(kMaxLegAngle);
     auto inside = [&](double k) {
       return std::cos(p->leg_roll + k * d_roll) * std::cos(p->leg_pitch + k * d_pitch) >= min_cos;
@@ -680,12 +585,8 @@ class GaitEngine {
   JointSpeeds speed_limit_{}, target_speeds_{};
   double time_scale_ = 1.0, target_time_scale_ = 1.0;  // phase-rate factor in force / of target_
   double transition_time_ = 0.0, transition_elapsed_ = 0.0;
-  ControlState control_{};
+  StartStop motion_{};  // start/stop state machine with the Control Interface state
   Eigen::Vector3d last_target_ = Eigen::Vector3d::Zero();
-  MotionState state_ = MotionState::kHalted;
-  double blend_ = 0.0;
-  double start_progress_ = 0.0;  // motion phase advanced since the start began [rad]
-  bool holding_ = false;         // V held at zero: first steps in place (Cs1)
   // Flat per-joint limits (flatten() order): position bounds [rad], largest speed [rad/s].
   double lower_[kJoints] = {}, upper_[kJoints] = {}, max_speed_flat_[kJoints] = {};
   double physical_speed_[kJoints] = {};  // min(limit, max_joint_speed), for feedbackSpeed() [rad/s]

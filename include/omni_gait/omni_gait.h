@@ -4,6 +4,7 @@
 //   Leg Interface (1)-(9)        leg_interface.h      Arm Interface  arm_interface.h
 //   Configuration (Table I)      config.h, config_validation.h
 //   Limits and no-jump bound     joint_limits.h, joint_speed_bound.h
+//   Start and stop               start_stop.h (beyond the paper: Cs0-Cs2)
 //   The engine: step(dt, input)  engine.h
 //   Balance feedback (optional)  feedback.h: fused_angles.h, limit_cycle_reference.h,
 //                                feedback_channel.h, feedback_config.h, feedback_correction.h
@@ -25,3 +26,4 @@
 #include "omni_gait/limit_cycle_reference.h"
 #include "omni_gait/motion_pattern.h"
 #include "omni_gait/phase.h"
+#include "omni_gait/start_stop.h"
