@@ -3,6 +3,7 @@
 //   gait_pattern [--config FILE] [--gait-velocity vx,vy,vphi] [--ticks N] [--dt S] [--pure]
 //                [--stop-at K]
 //   gait_pattern --param-ranges
+//   gait_pattern --param-table
 //
 // Bad options or a bad config file: one line on stderr naming the problem, exit status 2, no CSV.
 #include <algorithm>
@@ -35,6 +36,8 @@ constexpr const char* kUsage =
     "  --param-ranges       print the engine's validated range of every gait parameter as CSV\n"
     "                       (name,lo,hi,lo_open,hi_open,default,unit; relations between parameters\n"
     "                       are checked when a config is loaded) and exit\n"
+    "  --param-table        print every gait and arm parameter (name, denotation, default, unit,\n"
+    "                       range, live slew rate, meaning) as the README's Markdown table and exit\n"
     "Without --pure the engine starts from the halt pose at tick 0 and walks (start blending).\n";
 
 /// The fixed validated range of every gait parameter (config_validation.h), for tools such as
@@ -43,10 +46,60 @@ void printParamRanges() {
   const omni_gait::GaitConfig defaults;
   std::printf("name,lo,hi,lo_open,hi_open,default,unit\n");
   for (const omni_gait::ParamInfo& p : omni_gait::gaitParams()) {
-    const omni_gait::ParamRange r = omni_gait::gaitParamRange(p.name);
+    const omni_gait::ParamRange& r = p.range;
     std::printf("%s,%.17g,%.17g,%d,%d,%.17g,%s\n", p.name, r.lo, r.hi, r.lo_open ? 1 : 0, r.hi_open ? 1 : 0,
                 defaults.*(p.member), p.unit);
   }
+}
+
+/// A bound as the README writes it: multiples of pi/2 as "pi/2", "pi", "2 pi", others %g.
+std::string formatBound(double v) {
+  const double k = v / (M_PI / 2);
+  char buf[32];
+  if (v != 0.0 && std::fabs(k - std::round(k)) < 1e-12) {
+    const long n = std::lround(k);
+    const char* sign = n < 0 ? "-" : "";
+    const long m = std::labs(n);
+    if (m == 1) std::snprintf(buf, sizeof buf, "%spi/2", sign);
+    else if (m % 2 == 1) std::snprintf(buf, sizeof buf, "%s%ld pi/2", sign, m);
+    else if (m == 2) std::snprintf(buf, sizeof buf, "%spi", sign);
+    else std::snprintf(buf, sizeof buf, "%s%ld pi", sign, m / 2);
+  } else {
+    std::snprintf(buf, sizeof buf, "%g", v);
+  }
+  return buf;
+}
+
+/// `text` with Markdown table cell separators escapes ("|" -> "\\|").
+std::string cell(const char* text) {
+  std::string out;
+  for (const char* c = text; *c; ++c) {
+    if (*c == '|') out += '\\';
+    out += *c;
+  }
+  return out;
+}
+
+/// One row of the parameter table (Markdown) from a parameter table entry.
+template <typename Config>
+void printParamRow(const omni_gait::ParamEntry<Config>& p, const Config& defaults) {
+  const omni_gait::ParamRange& r = p.range;
+  char slew[32] = "-";
+  if (p.slew_rate > 0.0) std::snprintf(slew, sizeof slew, "%g", p.slew_rate);
+  std::printf("| `%s` | %s | %g | %s | %s%s, %s%s | %s | %s |\n", p.name, p.denotation, defaults.*(p.member),
+              p.unit, r.lo_open ? "(" : "[", formatBound(r.lo).c_str(), formatBound(r.hi).c_str(),
+              r.hi_open ? ")" : "]", slew, cell(p.meaning).c_str());
+}
+
+/// The README's parameter table (Markdown), generated from the engine's parameter table
+/// (config.h: gaitParams(), armParams()); a test keeps the README equal to it.
+void printParamTable() {
+  std::printf("| name | Table I denotation | default | unit | range | live slew [unit/s] | meaning |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  const omni_gait::GaitConfig gait;
+  for (const omni_gait::ParamInfo& p : omni_gait::gaitParams()) printParamRow(p, gait);
+  const omni_gait::ArmConfig arms;
+  for (const omni_gait::ArmParamInfo& p : omni_gait::armParams()) printParamRow(p, arms);
 }
 
 [[noreturn]] void fail(const std::string& msg) {
@@ -134,6 +187,9 @@ int main(int argc, char** argv) {
       if (!parseDouble(v, &dt) || !std::isfinite(dt) || !(dt > 0.0) || dt > 1.0) fail("--dt must be a number of seconds in (0, 1], got '" + v + "'");
     } else if (arg == "--param-ranges") {
       printParamRanges();
+      return 0;
+    } else if (arg == "--param-table") {
+      printParamTable();
       return 0;
     } else if (arg == "--pure") {
       pure = true;

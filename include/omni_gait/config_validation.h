@@ -19,34 +19,6 @@ struct ConfigError {
   bool ok() const { return parameter.empty(); }
 };
 
-/// Allowed closed/open range of one parameter, fixed bounds.
-struct ParamRange {
-  double lo, hi;
-  bool lo_open = false, hi_open = false;
-};
-
-/// The fixed range of each parameter of GaitConfig, by name (relations between parameters
-/// are checked in validate()).
-inline ParamRange gaitParamRange(const std::string& name) {
-  constexpr double kPi = M_PI;
-  if (name == "C1") return {0.0, 1.0};
-  if (name == "C2" || name == "C3" || name == "C4" || name == "C5") return {-1.0, 1.0};
-  if (name == "C6" || name == "C7" || name == "C8" || name == "C9") return {0.0, 1.0};
-  if (name == "Ct0") return {0.0, kPi, false, true};
-  if (name == "Ct1") return {0.0, kPi, true, true};
-  if (name == "C17") return {0.0, 0.5};
-  if (name == "C18" || name == "C19" || name == "C20") return {-0.5, 0.5};
-  if (name == "C21") return {0.0, 100.0, true, false};
-  if (name == "C22" || name == "C23" || name == "C24") return {0.0, 1.0, true, false};
-  if (name == "C25") return {0.0, kPi / 2, true, false};
-  if (name == "C26" || name == "C27") return {-kPi / 2, kPi / 2};
-  if (name == "nominal_period") return {0.0, 1.0, true, false};
-  if (name == "Cs0") return {0.0, 2 * kPi};  // a start shifts the hip over at most one stride
-  if (name == "Cs1") return {0.0, 4 * kPi};  // at most two strides in place
-  if (name == "Cs2") return {0.0, 0.5};      // like C17
-  return {0.0, 1.0};  // C10-C16: swing amplitudes and offsets [rad]
-}
-
 namespace detail {
 
 inline std::string formatNumber(double v) {
@@ -72,13 +44,12 @@ inline ConfigError fail(const std::string& name, const std::string& what) {
 
 }  // namespace detail
 
-/// Checks one value against the fixed range of parameter `name` (finite and in range).
-inline ConfigError validateValue(const std::string& name, double value) {
-  if (!std::isfinite(value)) return detail::fail(name, detail::formatNumber(value) + " is not finite");
-  const ParamRange r = gaitParamRange(name);
-  if (!detail::inRange(value, r)) {
-    return detail::fail(name, detail::formatNumber(value) + " is out of range, allowed " +
-                                  detail::formatRange(r));
+/// Checks one value against the fixed range of parameter `p` (finite and in range).
+inline ConfigError validateValue(const ParamInfo& p, double value) {
+  if (!std::isfinite(value)) return detail::fail(p.name, detail::formatNumber(value) + " is not finite");
+  if (!detail::inRange(value, p.range)) {
+    return detail::fail(p.name, detail::formatNumber(value) + " is out of range, allowed " +
+                                    detail::formatRange(p.range));
   }
   return {};
 }
@@ -89,7 +60,7 @@ inline ConfigError validateValue(const std::string& name, double value) {
 /// phase step (24) that is positive and at most pi/2 per T0 at every gait velocity in [-1, 1]^3.
 inline ConfigError validate(const GaitConfig& c) {
   for (const ParamInfo& p : gaitParams()) {
-    ConfigError e = validateValue(p.name, c.*(p.member));
+    ConfigError e = validateValue(p, c.*(p.member));
     if (!e.ok()) return e;
   }
   using detail::fail;
@@ -120,17 +91,11 @@ inline ConfigError validate(const GaitConfig& c) {
   return {};
 }
 
-/// The fixed range of an arm parameter.
-inline ParamRange armParamRange(const std::string& name) {
-  if (name == "arm_halt_extension") return {0.0, 1.0};
-  return {-1.0, 1.0};
-}
-
 /// Validates an ArmConfig: finite values in range.
 inline ConfigError validate(const ArmConfig& a) {
   for (const ArmParamInfo& p : armParams()) {
     const double v = a.*(p.member);
-    const ParamRange r = armParamRange(p.name);
+    const ParamRange& r = p.range;
     if (!std::isfinite(v) || !detail::inRange(v, r)) {
       return {p.name, std::string("invalid arm parameter ") + p.name + ": " +
                           detail::formatNumber(v) + " is out of range, allowed " +

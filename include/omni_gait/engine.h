@@ -158,20 +158,6 @@ class ValidConfig {
   TimeScale time_scale_{};
 };
 
-/// Largest rate at which each parameter slews during a live change [unit/s], in the order of
-/// gaitParams(): angles 0.2 rad/s, extensions 0.2 /s, timings (Ct0, Ct1, Cs0, Cs1) 1 rad/s, the norm 5 /s,
-/// accelerations 0.02 /s, step frequencies 0.1 rad/T0 per s, T0 0.01 s/s.
-inline double paramSlewRate(const char* name) {
-  const std::string n(name);
-  if (n == "C1" || n == "C6" || n == "C7" || n == "C8" || n == "C9") return 0.2;
-  if (n == "Ct0" || n == "Ct1" || n == "Cs0" || n == "Cs1") return 1.0;
-  if (n == "C21") return 5.0;
-  if (n == "C22" || n == "C23" || n == "C24") return 0.02;
-  if (n == "C25" || n == "C26" || n == "C27") return 0.1;
-  if (n == "nominal_period") return 0.01;
-  return 0.2;  // C2-C5, C10-C20 [rad]
-}
-
 /// The gait engine. Not thread-safe: call everything from the control thread. step() and
 /// setConfig(const ValidConfig&) are real-time safe (no allocation, no lock, fixed cost).
 class GaitEngine {
@@ -213,7 +199,7 @@ class GaitEngine {
   }
 
   void start(const ValidConfig& valid) {
-    for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = paramSlewRate(gaitParams()[i].name);
+    for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = gaitParams()[i].slew_rate;
     active_ = from_ = target_ = valid.get();
     speed_limit_ = target_speeds_ = valid.speeds();
     time_scale_ = target_time_scale_ = valid.timeScale().factor;

@@ -3,9 +3,11 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 
 #include "omni_gait/config_validation.h"
 #include "omni_gait/engine.h"
@@ -38,6 +40,53 @@ TEST(Config, DefaultsAreTableIAndValid) {
   EXPECT_STREQ(findGaitParam("Cs0")->denotation, "Start Hip Shift Phase (not in the paper)");
   EXPECT_STREQ(findGaitParam("C14")->denotation, "Turning Lateral Swing Amplitude Offset");
   EXPECT_EQ(findGaitParam("C28"), nullptr);
+}
+
+/// The one parameter table: every member once, unique names, defaults inside their ranges, a live
+/// slew rate for every gait parameter, a meaning for each; the validation uses its ranges.
+template <typename Config, std::size_t N>
+void checkTable(const std::array<ParamEntry<Config>, N>& table, bool slewed) {
+  const Config defaults{};
+  std::set<std::string> names;
+  std::set<std::ptrdiff_t> offsets;
+  Config probe{};
+  for (const auto& p : table) {
+    EXPECT_TRUE(names.insert(p.name).second) << "name twice: " << p.name;
+    const std::ptrdiff_t off = reinterpret_cast<const char*>(&(probe.*(p.member))) - reinterpret_cast<const char*>(&probe);
+    EXPECT_TRUE(offsets.insert(off).second) << "member twice: " << p.name;
+    const ParamRange& r = p.range;
+    const double d = defaults.*(p.member);
+    EXPECT_TRUE(r.lo_open ? d > r.lo : d >= r.lo) << p.name << " default " << d;
+    EXPECT_TRUE(r.hi_open ? d < r.hi : d <= r.hi) << p.name << " default " << d;
+    EXPECT_LT(r.lo, r.hi) << p.name;
+    if (slewed) EXPECT_GT(p.slew_rate, 0.0) << p.name;
+    else EXPECT_EQ(p.slew_rate, 0.0) << p.name;
+    EXPECT_GT(std::string(p.meaning).size(), 10u) << p.name;
+    EXPECT_GT(std::string(p.unit).size(), 0u) << p.name;
+  }
+  EXPECT_EQ(offsets.size() * sizeof(double), sizeof(Config));
+}
+
+TEST(Config, OneParameterTableCoversEveryMemberOnce) {
+  checkTable(gaitParams(), true);
+  checkTable(armParams(), false);
+}
+
+TEST(Config, ValidationUsesTheTablesRanges) {
+  // Just outside each bound of each gait parameter: refused, naming the parameter and the range;
+  // on a closed bound itself: the fixed range accepts it (relations may still refuse the set).
+  for (const ParamInfo& p : gaitParams()) {
+    for (const double bound : {p.range.lo, p.range.hi}) {
+      const bool is_lo = bound == p.range.lo;
+      const double outside = is_lo ? bound - (1e-9 + 1e-9 * std::fabs(bound)) : bound + (1e-9 + 1e-9 * std::fabs(bound));
+      const ConfigError e = validateValue(p, outside);
+      EXPECT_EQ(e.parameter, p.name) << outside;
+      EXPECT_NE(e.message.find("out of range"), std::string::npos) << e.message;
+      const bool open = is_lo ? p.range.lo_open : p.range.hi_open;
+      EXPECT_EQ(validateValue(p, bound).ok(), !open) << p.name << " at " << bound;
+    }
+    EXPECT_FALSE(validateValue(p, std::nan("")).ok()) << p.name;
+  }
 }
 
 TEST(Config, DynapedYamlIsTableIVerbatim) {
