@@ -17,6 +17,9 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(ODE REQUIRED ode)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
 
+# The Python package omni_gait (python/omni_gait, setup.py); its binding: cmake/python.cmake.
+catkin_python_setup()
+
 add_message_files(FILES GaitState.msg)
 add_service_files(FILES Push.srv)
 generate_messages(DEPENDENCIES std_msgs geometry_msgs)
@@ -52,6 +55,7 @@ if(OMNI_GAIT_BUILD_NODE)
   include(cmake/scenarios.cmake OPTIONAL)  # scenario runner and its rostests (needs sim_node)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
+include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})

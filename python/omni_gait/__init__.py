@@ -1,0 +1,28 @@
+"""omni_gait from Python, without ROS: the gait engine, the robot layer and the simulator core.
+
+    import omni_gait
+    eng = omni_gait.GaitEngine("config/nimbro_op_sim.yaml", urdf="urdf/omni_gait.urdf")
+    out = eng.step(0.01, [1.0, 0.0, 0.0], walk=True)   # numpy arrays: out["legs"], out["targets"], ...
+
+GaitEngine and Simulator are the C++ classes of gait_pattern, walk_probe and sim_node (a pybind11
+binding, the extension module omni_gait._omni_gait), so their numbers are the tools' bit for bit.
+`share(path)` finds a file of the package (config/, urdf/) in the source tree or the install space.
+"""
+import os
+
+from ._omni_gait import GaitEngine, Simulator  # noqa: F401
+
+__all__ = ['GaitEngine', 'Simulator', 'share']
+
+
+def share(*parts):
+    """Path of a file of the package (e.g. share('config', 'sim.yaml')): the package's own folder
+    as rospack knows it (the share folder when installed), else the source tree of this module."""
+    root = None
+    try:
+        import rospkg
+        root = rospkg.RosPack().get_path('omni_gait')
+    except Exception:  # no ROS environment: the source tree this package lives in
+        here = os.path.dirname(os.path.realpath(__file__))
+        root = os.path.dirname(os.path.dirname(here))
+    return os.path.join(root, *parts)

@@ -1,0 +1,323 @@
+// Python binding (pybind11) of the gait engine, the robot layer and the simulator core: the
+// extension module omni_gait._omni_gait behind the Python package python/omni_gait. No ROS: a
+// researcher runs and plots the gait in a notebook with numpy.
+//
+//   eng = GaitEngine("config/nimbro_op_sim.yaml", urdf="urdf/omni_gait.urdf")
+//   out = eng.step(0.01, [1, 0, 0], walk=True)      # dict of numpy arrays and numbers
+//   sim = Simulator("urdf/omni_gait.urdf", "config/sim.yaml", "config/servo.yaml", start=...)
+//   st = sim.step(dict(zip(eng.joint_names, out["targets"])), duration=0.01)
+//
+// The same C++ as gait_pattern and walk_probe, so the numbers are theirs bit for bit. Bad input
+// (unknown names, NaN, a bad file) raises ValueError with the tools' one-line message; nothing
+// is half-applied.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "omni_gait/engine.h"
+#include "robot/robot_model.h"
+#include "simulator.h"
+#include "yaml_config.h"
+
+namespace py = pybind11;
+
+namespace {
+
+[[noreturn]] void fail(const std::string& msg) { throw py::value_error(msg); }
+
+std::string readFile(const std::string& path, const std::string& what) {
+  std::string text, err;
+  if (!omni_gait::readTextFile(path, what, &text, &err)) fail(err);
+  return text;
+}
+
+const char* stateName(omni_gait::MotionState s) {
+  switch (s) {
+    case omni_gait::MotionState::kHalted: return "halted";
+    case omni_gait::MotionState::kStarting: return "starting";
+    case omni_gait::MotionState::kWalking: return "walking";
+    case omni_gait::MotionState::kStopping: return "stopping";
+  }
+  return "?";
+}
+
+const char* supportName(omni_gait::Support s) {
+  switch (s) {
+    case omni_gait::Support::kDouble: return "double";
+    case omni_gait::Support::kRight: return "right";
+    case omni_gait::Support::kLeft: return "left";
+  }
+  return "?";
+}
+
+/// A gait or arm parameter by name into `gait` / `arms`; ValueError naming an unknown one.
+void setParam(const std::string& name, double value, omni_gait::GaitConfig* gait, omni_gait::ArmConfig* arms) {
+  if (const omni_gait::ParamInfo* p = omni_gait::findGaitParam(name)) {
+    gait->*(p->member) = value;
+  } else if (const omni_gait::ArmParamInfo* a = omni_gait::findArmParam(name)) {
+    arms->*(a->member) = value;
+  } else {
+    fail("unknown gait parameter '" + name + "'");
+  }
+}
+
+py::array_t<double> vec(const double* v, py::ssize_t n) {
+  py::array_t<double> a(n);
+  for (py::ssize_t i = 0; i < n; ++i) a.mutable_at(i) = v[i];
+  return a;
+}
+
+py::array_t<double> vec(const std::vector<double>& v) { return vec(v.data(), static_cast<py::ssize_t>(v.size())); }
+
+Eigen::Vector3d vector3(const std::vector<double>& v, const char* what) {
+  if (v.size() != 3) fail(std::string(what) + " must have 3 components, got " + std::to_string(v.size()));
+  return Eigen::Vector3d(v[0], v[1], v[2]);
+}
+
+/// The engine with its configuration and, given a URDF, the robot layer's joint targets.
+class PyGaitEngine {
+ public:
+  PyGaitEngine(const std::string& config, const std::string& urdf, const std::string& robot,
+               const std::map<std::string, double>& params, bool pure) {
+    std::string err;
+    if (!config.empty() && !omni_gait::loadConfigYaml(config, &gait_, &arms_, &err)) fail(err);
+    for (const auto& kv : params) setParam(kv.first, kv.second, &gait_, &arms_);
+    omni_gait::EngineOptions opt;
+    if (!urdf.empty()) {
+      const std::string xml = readFile(urdf, "URDF");
+      omni_gait::robot::RobotConfig rc;
+      if (!robot.empty() && !omni_gait::robot::loadRobotConfig(robot, &rc, &err)) fail(err);
+      std::vector<std::string> notes;
+      if (!omni_gait::robot::parseRobot(xml, rc, &model_, &err, &notes)) fail(urdf + ": " + err);
+      opt = omni_gait::robot::engineOptions(model_, arms_, omni_gait::EngineOptions{}.max_joint_speed);
+      layout_ = omni_gait::robot::targetLayout(model_);
+    } else {
+      if (!robot.empty()) fail("robot= needs urdf=");
+      opt.arms = arms_;
+    }
+    opt.pure = pure;
+    engine_ = std::make_unique<omni_gait::GaitEngine>(gait_, opt);  // std::invalid_argument -> ValueError
+    q_.resize(layout_.slots.size());
+  }
+
+  /// One tick: dt [s], normalized gait velocity V~ (3), walk.
+  py::dict step(double dt, const std::vector<double>& velocity, bool walk) {
+    omni_gait::GaitInput in;
+    in.velocity = vector3(velocity, "velocity");
+    in.walk = walk;
+    const omni_gait::GaitOutput out = engine_->step(dt, in);
+    py::dict d;
+    d["tau"] = out.tau;
+    d["V"] = vec(out.V.data(), 3);
+    d["blend"] = out.blend;
+    d["state"] = stateName(out.state);
+    d["support"] = supportName(out.support);
+    py::array_t<double> legs({2, omni_gait::LegJoints::kSize}), arms({2, omni_gait::ArmJoints::kSize}),
+        leg_params({2, 6});
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < omni_gait::LegJoints::kSize; ++j) legs.mutable_at(s, j) = out.legs[s][j];
+      for (int j = 0; j < omni_gait::ArmJoints::kSize; ++j) arms.mutable_at(s, j) = out.arms[s][j];
+      const omni_gait::LegParams& p = out.leg_params[s];
+      const double lp[6] = {p.eta, p.leg_roll, p.leg_pitch, p.leg_yaw, p.foot_roll, p.foot_pitch};
+      for (int j = 0; j < 6; ++j) leg_params.mutable_at(s, j) = lp[j];
+    }
+    d["legs"] = legs;
+    d["arms"] = arms;
+    d["leg_params"] = leg_params;
+    d["rejected_inputs"] = out.rejected_inputs;
+    if (!layout_.slots.empty()) {
+      omni_gait::robot::targets(layout_, out, q_.data());
+      d["targets"] = vec(q_);
+    }
+    return d;
+  }
+
+  /// Validates and slews a change of parameters in (ValueError, nothing applied, when invalid).
+  void setParams(const std::map<std::string, double>& params) {
+    omni_gait::GaitConfig gait = engine_->targetConfig();
+    omni_gait::ArmConfig arms = arms_;
+    for (const auto& kv : params) setParam(kv.first, kv.second, &gait, &arms);
+    for (const omni_gait::ArmParamInfo& a : omni_gait::armParams())
+      if (arms.*(a.member) != arms_.*(a.member)) fail(std::string("arm parameter ") + a.name + " is an engine option: make a new GaitEngine");
+    const omni_gait::ConfigError e = engine_->setConfig(gait);
+    if (!e.ok()) fail(e.message);
+  }
+
+  std::map<std::string, double> config() const {
+    std::map<std::string, double> m;
+    for (const omni_gait::ParamInfo& p : omni_gait::gaitParams()) m[p.name] = engine_->config().*(p.member);
+    for (const omni_gait::ArmParamInfo& a : omni_gait::armParams()) m[a.name] = arms_.*(a.member);
+    return m;
+  }
+
+  const std::vector<std::string>& jointNames() const { return layout_.names; }
+  void reset() { engine_->reset(); }
+  double timeScale() const { return engine_->timeScale(); }
+
+ private:
+  omni_gait::GaitConfig gait_;
+  omni_gait::ArmConfig arms_;
+  omni_gait::robot::RobotModel model_;
+  omni_gait::robot::TargetLayout layout_;
+  std::unique_ptr<omni_gait::GaitEngine> engine_;
+  std::vector<double> q_;
+};
+
+/// The simulator core with its configuration files.
+class PySimulator {
+ public:
+  PySimulator(const std::string& urdf, const std::string& sim, const std::string& servo, const std::string& robot,
+              const std::map<std::string, double>& start, const std::string& preset) {
+    std::string err;
+    omni_gait_sim::SimConfig sim_cfg;
+    omni_gait_sim::ServoConfig servo_cfg;
+    if (!sim.empty()) {
+      readFile(sim, "sim config");
+      if (!omni_gait_sim::loadSimConfig(sim, &sim_cfg, &err)) fail(err);
+    }
+    if (!servo.empty()) {
+      readFile(servo, "servo config");
+      if (!omni_gait_sim::loadServoConfig(servo, &servo_cfg, &err)) fail(err);
+    }
+    if (!preset.empty()) {
+      if (!servo_cfg.presets.count(preset)) fail("no servo preset '" + preset + "'");
+      servo_cfg.preset = preset;
+    }
+    const std::string xml = readFile(urdf, "URDF");
+    omni_gait::robot::RobotConfig rc;
+    if (!robot.empty() && !omni_gait::robot::loadRobotConfig(robot, &rc, &err)) fail(err);
+    omni_gait::robot::RobotModel model;
+    std::vector<std::string> notes;
+    if (!omni_gait::robot::parseRobot(xml, rc, &model, &err, &notes)) fail(urdf + ": " + err);
+    // The start pose (as walk_probe and sim_node): `start`, with the sim config's start_positions
+    // on top.
+    std::map<std::string, double> pose = start;
+    for (const auto& kv : sim_cfg.start_positions) pose[kv.first] = kv.second;
+    sim_cfg.start_positions = pose;
+    sim_ = omni_gait_sim::Simulator::create(xml, omni_gait_sim::jointRoles(model), sim_cfg, servo_cfg, &err);
+    if (!sim_) fail(err);
+    for (int j = 0; j < sim_->numJoints(); ++j) names_.push_back(sim_->jointName(j));
+  }
+
+  /// Sets the targets (by joint name, or an array in joint_names order), then runs the physics for
+  /// `duration` [s] (rounded to whole physics steps, at least one); returns the state.
+  py::dict step(const py::object& targets, double duration) {
+    if (!std::isfinite(duration) || duration < 0.0 || duration > 3600.0)
+      fail("duration must be in [0, 3600] s, got " + std::to_string(duration));
+    if (py::isinstance<py::dict>(targets)) {
+      const auto m = targets.cast<std::map<std::string, double>>();
+      std::vector<std::pair<int, double>> set;  // all names checked before any target is set
+      for (const auto& kv : m) {
+        const int j = sim_->jointIndex(kv.first);
+        if (j < 0) fail("unknown joint '" + kv.first + "'");
+        if (!std::isfinite(kv.second)) fail("target of joint '" + kv.first + "' is not finite");
+        set.emplace_back(j, kv.second);
+      }
+      for (const auto& s : set) sim_->setTarget(s.first, s.second);
+    } else if (!targets.is_none()) {
+      const auto v = targets.cast<std::vector<double>>();
+      if (static_cast<int>(v.size()) != sim_->numJoints())
+        fail("targets must have one value per joint (" + std::to_string(sim_->numJoints()) + "), got " +
+             std::to_string(v.size()));
+      for (std::size_t j = 0; j < v.size(); ++j)
+        if (!std::isfinite(v[j])) fail("target of joint '" + names_[j] + "' is not finite");
+      for (std::size_t j = 0; j < v.size(); ++j) sim_->setTarget(static_cast<int>(j), v[j]);
+    }
+    const int n = std::max(1, static_cast<int>(std::lround(duration / sim_->dt())));
+    for (int i = 0; i < n; ++i) sim_->step();
+    return state();
+  }
+
+  py::dict state() {
+    const omni_gait_sim::SimState& s = sim_->state();
+    py::dict d;
+    d["time"] = s.time;
+    d["position"] = vec(s.position);
+    d["velocity"] = vec(s.velocity);
+    d["effort"] = vec(s.effort);
+    d["base_position"] = vec(s.base.translation().data(), 3);
+    const Eigen::Quaterniond q(s.base.linear());
+    const double xyzw[4] = {q.x(), q.y(), q.z(), q.w()};
+    d["base_orientation"] = vec(xyzw, 4);
+    d["base_linear_velocity"] = vec(s.base_linear_velocity.data(), 3);
+    d["base_angular_velocity"] = vec(s.base_angular_velocity.data(), 3);
+    d["fallen"] = s.fallen;
+    d["fall_reason"] = std::string(s.fall_reason);
+    d["contacts"] = s.contacts;
+    return d;
+  }
+
+  void push(const std::string& link, const std::vector<double>& impulse, double duration) {
+    std::string err;
+    if (!sim_->push(link, vector3(impulse, "impulse"), duration, &err)) fail(err);
+  }
+
+  void reset() { sim_->reset(); }
+  double dt() const { return sim_->dt(); }
+  const std::vector<std::string>& jointNames() const { return names_; }
+
+ private:
+  std::unique_ptr<omni_gait_sim::Simulator> sim_;
+  std::vector<std::string> names_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_omni_gait, m) {
+  m.doc() = "omni_gait: the gait engine, robot layer and simulator (C++), without ROS";
+
+  py::class_<PyGaitEngine>(m, "GaitEngine", R"doc(
+The gait engine (Missura and Behnke 2013) with a configuration.
+
+GaitEngine(config=None, urdf=None, robot=None, params={}, pure=False)
+  config: gait YAML (config/*.yaml; None: Table I); params: {name: value} on top (C1-C27, Ct0,
+  Ct1, nominal_period, Cs0-Cs2, arm_*); urdf (+ robot.yaml): the robot layer's leg geometry,
+  joint limits, signs and offsets, and step() adds "targets" in joint_names order; pure: the
+  paper's equations only.)doc")
+      .def(py::init<const std::string&, const std::string&, const std::string&, const std::map<std::string, double>&,
+                    bool>(),
+           py::arg("config") = "", py::arg("urdf") = "", py::arg("robot") = "",
+           py::arg("params") = std::map<std::string, double>{}, py::arg("pure") = false)
+      .def("step", &PyGaitEngine::step, py::arg("dt"), py::arg("velocity"), py::arg("walk") = true,
+           "One tick of dt [s] at normalized gait velocity V~ (vx, vy, vphi): dict with tau [rad], V, blend, "
+           "state, support, legs (2x6: hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll) and arms "
+           "(2x3) [rad] (row 0 right), leg_params (2x6: eta, leg_roll, leg_pitch, leg_yaw, foot_roll, "
+           "foot_pitch), and with a URDF the URDF joint targets [rad]")
+      .def("set_params", &PyGaitEngine::setParams, py::arg("params"),
+           "Validates {name: value} and slews it in (ValueError naming the parameter; nothing applied)")
+      .def_property_readonly("config", &PyGaitEngine::config, "The parameters in force {name: value}")
+      .def_property_readonly("joint_names", &PyGaitEngine::jointNames, "URDF joint names of step()'s targets")
+      .def_property_readonly("time_scale", &PyGaitEngine::timeScale,
+                             "How much slower than configured the pattern is played (joint speed limits) [1]")
+      .def("reset", &PyGaitEngine::reset, "Back to halted");
+
+  py::class_<PySimulator>(m, "Simulator", R"doc(
+The ODE simulator with compliant servos (the core of sim_node, no ROS).
+
+Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
+  sim, servo: config/sim.yaml, config/servo.yaml (None: built-in defaults); robot: robot.yaml;
+  start: start pose {URDF joint: angle} (the sim config's start_positions on top); preset: a
+  servo preset of the servo config (e.g. "stiff").)doc")
+      .def(py::init<const std::string&, const std::string&, const std::string&, const std::string&,
+                    const std::map<std::string, double>&, const std::string&>(),
+           py::arg("urdf"), py::arg("sim") = "", py::arg("servo") = "", py::arg("robot") = "",
+           py::arg("start") = std::map<std::string, double>{}, py::arg("preset") = "")
+      .def("step", &PySimulator::step, py::arg("targets") = py::none(), py::arg("duration") = 0.0,
+           "Sets targets ({joint: angle} or one per joint_names) [rad], runs the physics for duration [s] "
+           "(at least one step), returns the state: time, position, velocity, effort (per joint), "
+           "base_position [m], base_orientation (x, y, z, w), base_linear_velocity, base_angular_velocity "
+           "(world), fallen, fall_reason, contacts")
+      .def("state", &PySimulator::state, "The state after the last step (see step)")
+      .def("push", &PySimulator::push, py::arg("link"), py::arg("impulse"), py::arg("duration") = 0.0,
+           "Applies impulse [N s] (world) at link's centre of mass over duration [s]")
+      .def("reset", &PySimulator::reset, "The robot back in its start pose")
+      .def_property_readonly("dt", &PySimulator::dt, "Physics step [s]")
+      .def_property_readonly("joint_names", &PySimulator::jointNames, "Joint names in the simulator's order");
+}

@@ -1,0 +1,162 @@
+#!/usr/bin/env python3
+"""Tests of the Python binding (python/omni_gait, src/python/omni_gait_module.cpp).
+
+The binding calls the same C++ as the command-line tools, so its numbers must be theirs exactly:
+the engine's pattern against `gait_pattern` (every column, %.17g), a walk of engine and simulator
+against `walk_probe --trace` (every row, as walk_probe prints it); bad input raises ValueError with
+one line; the README's notebook example runs as printed.
+"""
+import csv
+import io
+import os
+import re
+import subprocess
+import sys
+import unittest
+
+import numpy as np
+
+import omni_gait
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+PKG = os.path.dirname(os.path.dirname(HERE))
+CONFIG = os.path.join(PKG, 'config', 'nimbro_op_sim.yaml')
+URDF = os.path.join(PKG, 'urdf', 'omni_gait.urdf')
+SIM = os.path.join(PKG, 'config', 'sim.yaml')
+SERVO = os.path.join(PKG, 'config', 'servo.yaml')
+
+
+def tool(name):
+    """A tool of the workspace: beside the binding's devel space (devel/lib/omni_gait/NAME)."""
+    devel_lib = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(omni_gait._omni_gait.__file__))))
+    path = os.path.join(devel_lib, 'omni_gait', name)
+    if not os.path.exists(path):
+        raise unittest.SkipTest('no %s at %s' % (name, path))
+    return path
+
+
+class Engine(unittest.TestCase):
+    def test_pattern_is_gait_patterns_bit_for_bit(self):
+        for args, v, pure in ((['--config', CONFIG], (0.5, 0.2, -0.3), False),
+                              ([], (1.0, 0.0, 0.4), True),
+                              (['--config', CONFIG], (-0.7, 0.4, 0.9), False)):
+            cmd = [tool('gait_pattern')] + args + ['--gait-velocity', '%r,%r,%r' % v, '--ticks', '500']
+            if pure:
+                cmd.append('--pure')
+            rows = list(csv.DictReader(io.StringIO(subprocess.run(cmd, check=True, capture_output=True, text=True).stdout)))
+            eng = omni_gait.GaitEngine(CONFIG if args else '', pure=pure)
+            names = ['eta', 'leg_roll', 'leg_pitch', 'leg_yaw', 'foot_roll', 'foot_pitch']
+            joints = ['hip_yaw', 'hip_roll', 'hip_pitch', 'knee', 'ankle_pitch', 'ankle_roll']
+            for row in rows:
+                out = eng.step(0.01, list(v), walk=True)
+                self.assertEqual(float(row['tau']), out['tau'], row['tick'])
+                for k, c in enumerate(('Vx', 'Vy', 'Vphi')):
+                    self.assertEqual(float(row[c]), out['V'][k], (row['tick'], c))
+                for s, side in enumerate('rl'):
+                    for j, n in enumerate(names):
+                        self.assertEqual(float(row[side + '_' + n]), out['leg_params'][s][j], (row['tick'], side, n))
+                    for j, n in enumerate(joints):
+                        self.assertEqual(float(row[side + '_' + n]), out['legs'][s][j], (row['tick'], side, n))
+            self.assertEqual(len(rows), 500)
+
+    def test_outputs_are_numpy_arrays_and_the_robot_layers_targets(self):
+        eng = omni_gait.GaitEngine(CONFIG, urdf=URDF)
+        out = eng.step(0.01, [0.0, 0.0, 0.0], walk=False)
+        self.assertEqual(out['state'], 'halted')
+        self.assertIsInstance(out['legs'], np.ndarray)
+        self.assertEqual(out['legs'].shape, (2, 6))
+        self.assertEqual(out['arms'].shape, (2, 3))
+        self.assertEqual(len(eng.joint_names), len(out['targets']))
+        self.assertIn('right_knee', eng.joint_names)
+        for _ in range(300):
+            out = eng.step(0.01, [1.0, 0.0, 0.0], walk=True)
+        self.assertEqual(out['state'], 'walking')
+        self.assertGreater(out['V'][0], 0.5)
+        self.assertEqual(eng.config['C8'], omni_gait.GaitEngine(CONFIG).config['C8'])
+
+    def test_bad_input_is_one_value_error_and_nothing_is_applied(self):
+        with self.assertRaisesRegex(ValueError, "unknown gait parameter 'C28'"):
+            omni_gait.GaitEngine(params={'C28': 0.1})
+        with self.assertRaisesRegex(ValueError, 'C8'):
+            omni_gait.GaitEngine(params={'C8': 2.0})
+        with self.assertRaisesRegex(ValueError, 'no_such.yaml'):
+            omni_gait.GaitEngine('/no_such.yaml')
+        eng = omni_gait.GaitEngine(CONFIG)
+        before = eng.config
+        with self.assertRaisesRegex(ValueError, 'C6'):
+            eng.set_params({'C17': 0.05, 'C6': float('nan')})
+        self.assertEqual(eng.config, before)
+        out = eng.step(0.01, [float('nan'), 0.0, 0.0], walk=True)
+        self.assertEqual(out['rejected_inputs'], 1)
+        with self.assertRaisesRegex(ValueError, 'velocity must have 3 components'):
+            eng.step(0.01, [1.0, 0.0])
+
+
+class Walk(unittest.TestCase):
+    def test_engine_and_simulator_are_walk_probe_bit_for_bit(self):
+        """Forward at V~ 1 for 3 s, from the halt pose: every trace row of walk_probe, as it prints
+        them, from the binding's loop in walk_probe's order (one halted tick for the start pose,
+        then per 10 ms tick: engine, targets, five 2 ms physics steps)."""
+        trace = '/tmp/omni_gait_test_python_binding.csv'
+        subprocess.run([tool('walk_probe'), '--config', CONFIG, '--segment', '1,0,0,3', '--trace', trace],
+                       check=True, capture_output=True)
+        with open(trace) as f:
+            rows = list(csv.DictReader(f))
+        eng = omni_gait.GaitEngine(CONFIG, urdf=URDF)
+        out = eng.step(0.01, [0.0, 0.0, 0.0], walk=False)
+        sim = omni_gait.Simulator(URDF, SIM, SERVO, start=dict(zip(eng.joint_names, out['targets'])))
+        self.assertEqual(sim.dt, 0.002)
+        for row in rows:
+            out = eng.step(0.01, [1.0, 0.0, 0.0], walk=True)
+            st = sim.step(dict(zip(eng.joint_names, out['targets'])), duration=0.01)
+            self.assertEqual('%.3f' % st['time'], row['t'])
+            p = st['base_position']
+            for k, c in enumerate('xyz'):
+                self.assertEqual('%.5f' % p[k], row[c], (row['t'], c))
+            self.assertEqual('%.5f' % out['tau'], row['tau'], row['t'])
+            self.assertEqual('%.5f' % out['legs'][0][3], row['r_knee_cmd'], row['t'])
+        self.assertEqual(len(rows), 300)
+        self.assertFalse(st['fallen'])
+        self.assertGreater(st['base_position'][0], 0.3)
+
+    def test_simulator_bad_input(self):
+        sim = omni_gait.Simulator(URDF, SIM, SERVO)
+        t0 = sim.state()['time']
+        with self.assertRaisesRegex(ValueError, "unknown joint 'no_joint'"):
+            sim.step({'right_knee': 0.3, 'no_joint': 0.1}, duration=0.01)
+        with self.assertRaisesRegex(ValueError, "target of joint 'right_knee' is not finite"):
+            sim.step({'right_knee': float('nan')})
+        with self.assertRaisesRegex(ValueError, 'one value per joint'):
+            sim.step([0.0, 1.0])
+        self.assertEqual(sim.state()['time'], t0)  # nothing ran
+        with self.assertRaisesRegex(ValueError, 'no_link'):
+            sim.push('no_link', [1.0, 0.0, 0.0], 0.01)
+        with self.assertRaisesRegex(ValueError, 'URDF'):
+            omni_gait.Simulator('/no_such.urdf')
+
+
+class Readme(unittest.TestCase):
+    def test_the_readme_example_runs(self):
+        with open(os.path.join(PKG, 'README.md')) as f:
+            text = f.read()
+        m = re.search(r'<!-- python-example begin -->\n```python\n(.*?)```\n<!-- python-example end -->', text, re.S)
+        self.assertIsNotNone(m, 'README: no python example between its markers')
+        code = m.group(1)
+        self.assertLessEqual(len(code.strip().splitlines()), 12)
+        out = io.StringIO()
+        cwd = os.getcwd()
+        os.chdir(PKG)  # the example's paths are relative to the repository
+        try:
+            stdout, sys.stdout = sys.stdout, out
+            exec(compile(code, 'README.md', 'exec'), {})
+        finally:
+            sys.stdout = stdout
+            os.chdir(cwd)
+        got = re.search(r'walked ([0-9.]+) m, fallen False', out.getvalue())
+        self.assertIsNotNone(got, out.getvalue())
+        self.assertGreater(float(got.group(1)), 0.3)
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun('omni_gait', 'python_binding', '__main__', sys.argv)
