@@ -193,9 +193,11 @@ class Determinism(unittest.TestCase):
         env = dict(os.environ)
         env['PATH'] = '/usr/bin:' + env.get('PATH', '')
         procs, reports = [], []
+        bag = os.path.join(tmp, 'run0.bag')
         for i in range(2):  # at the same time: different masters, the same result
             reports.append(os.path.join(tmp, 'run%d.json' % i))
-            procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'],
+            extra = ['--bag', bag] if i == 0 else []   # recording the run changes nothing in it
+            procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'] + extra,
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                           universal_newlines=True, env=env))
         for p in procs:
@@ -214,6 +216,32 @@ class Determinism(unittest.TestCase):
         self.assertTrue(rs[0]['ticks_consecutive'])
         print('final poses: %s | %s' % (rs[0]['final_pose'], rs[1]['final_pose']))
         self.assertEqual(rs[0], rs[1], 'two runs of the same scenario differ')
+        self.check_bag(bag, rs[0])
+
+    def check_bag(self, path, report):
+        """run_scenario --bag: every tick's targets, the measured joints, IMU, ground truth, gait state,
+        odometry, commands and tf, stamped in simulated time; its last ground truth is the report's."""
+        import rosbag
+        with rosbag.Bag(path) as b:
+            info = b.get_type_and_topic_info().topics
+            counts = {t: info[t].message_count for t in info}
+            ticks = int(round(report['sim_time'] / 0.01))
+            for t in ('/joint_targets', '/gait_joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
+                      '/gait_node/state', '/gait_node/odom', '/cmd_vel', '/tf', '/clock'):
+                self.assertIn(t, counts, 'bag %s: no %s (has %s)' % (path, t, sorted(counts)))
+            self.assertGreaterEqual(counts['/joint_targets'], ticks - 1, counts)
+            self.assertLessEqual(counts['/joint_targets'], ticks + 1, counts)
+            self.assertGreaterEqual(counts['/sim_node/ground_truth'], ticks - 1, counts)
+            self.assertEqual(info['/joint_targets'].msg_type, 'sensor_msgs/JointState')
+            self.assertEqual(info['/gait_node/state'].msg_type, 'omni_gait/GaitState')
+            last = None
+            for _, m, t in b.read_messages(topics=['/sim_node/ground_truth']):
+                last = (m, t)
+            self.assertAlmostEqual(b.get_end_time() - b.get_start_time(), report['sim_time'], delta=0.05)
+        p = last[0].pose.pose.position
+        self.assertAlmostEqual(p.x, report['final_pose']['x'], places=5)
+        self.assertAlmostEqual(p.y, report['final_pose']['y'], places=5)
+        self.assertAlmostEqual(last[1].to_sec(), last[0].header.stamp.to_sec(), delta=0.05)   # simulated time
 
 
 class Backends(unittest.TestCase):
@@ -395,6 +423,18 @@ class Malformed(unittest.TestCase):
         p, _ = run(path, os.path.join(tmp, 'r.json'), timeout=30.0)
         self.assertEqual(p.returncode, 2)
         self.assertEqual(len([l for l in p.stderr.splitlines() if l.strip()]), 1, p.stderr)
+
+    def test_bag_needs_the_ros_backend_and_a_writable_path(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
+        for extra, text in ((['--in-process', '--bag', os.path.join(tmp, 'b.bag')], '--bag records the ROS topics'),
+                            (['--bag', tmp], 'is a directory')):
+            p, wall = run(os.path.join(HERE, 'forward.yaml'), os.path.join(tmp, 'r.json'), *extra, timeout=30.0)
+            lines = [l for l in p.stderr.splitlines() if l.strip()]
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertEqual(len(lines), 1, lines)
+            self.assertIn(text, lines[0])
+            self.assertLess(wall, 10.0)
+        self.assertEqual(os.listdir(tmp), [])
 
 
 if __name__ == '__main__':
