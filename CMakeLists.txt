@@ -8,42 +8,53 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
+option(OMNI_GAIT_ENGINE_ONLY "Plain CMake: only the header-only engine (omni_gait::engine), even with catkin" OFF)
+option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator and the tools on it (catkin only)" ON)
+option(OMNI_GAIT_BUILD_NODE "Build the gait node (catkin only)" ON)
+
+# Without catkin (not installed, hidden with -DCMAKE_DISABLE_FIND_PACKAGE_catkin=TRUE, or
+# OMNI_GAIT_ENGINE_ONLY) this is a plain CMake project of the engine alone: CMake and Eigen are all
+# it needs. catkin_lint lints catkin packages only, hence the pragmas: catkin is optional here on
+# purpose, and the plain branch is no catkin build.
+if(NOT OMNI_GAIT_ENGINE_ONLY)
+  #catkin_lint: ignore_once missing_required
+  find_package(catkin QUIET)
+endif()
+if(NOT catkin_FOUND)
+  #catkin_lint: skip
+  include(cmake/engine_only.cmake)
+  return()
+endif()
+
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs rosgraph_msgs tf2_ros tf2_msgs
-  message_generation)
+  geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs
+  tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ODE REQUIRED ode)
-pkg_check_modules(URDFDOM REQUIRED urdfdom)
 
 add_message_files(FILES GaitState.msg)
 add_service_files(FILES Push.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
+# The engine's include dir only: its libraries here are the package's own (yaml loader, robot
+# layer, simulator), not an API. CFG_EXTRAS gives catkin users omni_gait::engine as well.
 catkin_package(
   INCLUDE_DIRS include
-  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs nav_msgs std_srvs
-    rosgraph_msgs
-  DEPENDS EIGEN3)
+  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+    std_srvs
+  DEPENDS EIGEN3
+  CFG_EXTRAS omni_gait-extras.cmake)  # from cmake/omni_gait-extras.cmake.in
 
 # The gait engine: header-only, standard library and Eigen only (no ROS).
-add_library(omni_gait_engine INTERFACE)
-target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_DIR})
+include(cmake/engine_target.cmake)
 
 # One file per part of the project, each owned by its issue.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
-# The robot layer (no ROS): URDF + robot description (robot.yaml) -> joint names, signs, zero
-# offsets, limits, sagittal leg lengths, halt pose, targets. Used by gait_node, walk_probe, the
-# simulator (src/sim/sim_robot.h: roles, leg chains, start pose) and check_robot (and through it by
-# run_scenario and tune_gait).
-add_library(omni_gait_robot STATIC src/robot/robot_model.cpp src/robot/robot_yaml.cpp)
-target_include_directories(omni_gait_robot PUBLIC include src ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(omni_gait_robot PUBLIC omni_gait_engine omni_gait_yaml ${URDFDOM_LIBRARIES})
-target_link_directories(omni_gait_robot PUBLIC ${URDFDOM_LIBRARY_DIRS})
-option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator" ON)
-option(OMNI_GAIT_BUILD_NODE "Build the gait node" ON)
-if(OMNI_GAIT_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/sim.cmake)
+# urdfdom (the robot layer) and ODE (the simulator) are needed only by the parts that use them.
+if(OMNI_GAIT_BUILD_SIM OR OMNI_GAIT_BUILD_NODE)
+  include(cmake/robot.cmake)  # URDF + robot.yaml -> joints, limits, legs (no ROS)
+endif()
+if(OMNI_GAIT_BUILD_SIM AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/sim.cmake")
   include(cmake/sim.cmake)            # URDF + ODE simulator node
   include(cmake/tools.cmake)          # walk_probe (simulator core + engine)
 endif()

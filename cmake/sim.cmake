@@ -1,4 +1,5 @@
 # The simulator issue: URDF + ODE simulator core (no ROS), sim_node, tests and benchmark.
+pkg_check_modules(ODE REQUIRED ode)  # here, so that only a build with the simulator needs ODE
 add_library(omni_gait_sim STATIC
   src/sim/sim_config.cpp
   src/sim/urdf_world.cpp
