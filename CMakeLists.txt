@@ -50,6 +50,7 @@ include(cmake/engine_target.cmake)
 
 # One file per part of the project, each owned by its issue.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
+include(cmake/packaging.cmake)  # the engine alone with plain CMake: its install, find_package test
 # urdfdom (the robot layer) and ODE (the simulator) are needed only by the parts that use them.
 if(OMNI_GAIT_BUILD_SIM OR OMNI_GAIT_BUILD_NODE)
   include(cmake/robot.cmake)  # URDF + robot.yaml -> joints, limits, legs (no ROS)
