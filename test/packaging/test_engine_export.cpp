@@ -56,11 +56,13 @@ std::string readFile(const std::string& path) {
 #define ASSERT_RUN_OK(run, what) \
   ASSERT_EQ((run).status, 0) << (what) << " failed; its output:\n" << (run).out
 
-// Configures, builds and runs test/packaging/app against `prefix` in `build`; `config_dir` is
-// where its omni_gaitConfig.cmake must have been found.
-void buildAndRunApp(const std::string& prefix, const std::string& build, const std::string& config_dir) {
+// Configures (with `args`), builds and runs test/packaging/app against `prefix` in `build`;
+// `config_dir` is where its omni_gaitConfig.cmake must have been found.
+void buildAndRunApp(const std::string& prefix, const std::string& build, const std::string& config_dir,
+                    const std::string& args = "") {
   const Step configure = sh(kCmake + " -S " + quoted(kSource + "/test/packaging/app") + " -B " + quoted(build) +
-                           " -DCMAKE_PREFIX_PATH=" + quoted(prefix) + " -DCMAKE_CXX_COMPILER=" + quoted(CXX_COMPILER));
+                           " -DCMAKE_PREFIX_PATH=" + quoted(prefix) + " -DCMAKE_CXX_COMPILER=" + quoted(CXX_COMPILER) +
+                           args);
   ASSERT_RUN_OK(configure, "configuring the outside project against " + prefix);
   EXPECT_NE(configure.out.find("omni_gait config: " + config_dir + "\n"), std::string::npos)
       << "find_package(omni_gait) found another config than " << config_dir << ":\n" << configure.out;
@@ -102,7 +104,9 @@ TEST(EngineExport, PlainInstall) {
 TEST(EngineExport, CatkinDevelSpace) {
   const std::string devel = CATKIN_DEVEL_PREFIX_DIR;
   ASSERT_TRUE(exists(devel + "/share/omni_gait/cmake/omni_gait-extras.cmake"));
-  buildAndRunApp(devel, kWork + "/app-devel-build", devel + "/share/omni_gait/cmake");
+  // catkin's config runs catkin's Python: this build's interpreter, not the first python3 on PATH.
+  buildAndRunApp(devel, kWork + "/app-devel-build", devel + "/share/omni_gait/cmake",
+                 " -DPYTHON_EXECUTABLE=" + quoted(PYTHON_EXECUTABLE_BIN));
 }
 
 }  // namespace
