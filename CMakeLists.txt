@@ -66,4 +66,9 @@ endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+# What the installed programs and launch files read at run time, in the package's share folder as in
+# the source tree ($(find omni_gait)/..., rospack, src/share_dir.h): config/, launch/, urdf/ (rviz/:
+# sim.cmake), and the scenarios of test/scenarios (demo.launch's tour, run_scenario's examples).
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY test/scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/scenarios
+  FILES_MATCHING PATTERN "*.yaml")

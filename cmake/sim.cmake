@@ -16,7 +16,6 @@ target_link_directories(omni_gait_sim PUBLIC ${ODE_LIBRARY_DIRS} ${URDFDOM_LIBRA
 add_executable(sim_node src/sim/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_node omni_gait_sim omni_gait_yaml ${catkin_LIBRARIES})
-target_compile_definitions(sim_node PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sim_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 set_target_properties(sim_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -40,6 +40,7 @@
 
 #include "sim_robot.h"
 #include "simulator.h"
+#include "share_dir.h"
 #include "yaml_config.h"
 
 namespace omni_gait_sim {
@@ -396,10 +397,18 @@ int main(int argc, char** argv) {
               nh.resolveName("robot_description").c_str());
     return 1;
   }
-  const std::string share = OMNI_GAIT_SOURCE_DIR;
+  // Without ~sim_config or ~servo_config, the package's own (installed or the workspace's).
   std::string sim_path, servo_path, error;
-  pnh.param<std::string>("sim_config", sim_path, share + "/config/sim.yaml");
-  pnh.param<std::string>("servo_config", servo_path, share + "/config/servo.yaml");
+  const bool have_sim = pnh.getParam("sim_config", sim_path), have_servo = pnh.getParam("servo_config", servo_path);
+  if (!have_sim || !have_servo) {
+    const std::string share = omni_gait::packageShareDir(&error);
+    if (share.empty()) {
+      ROS_FATAL("sim_node: no ~sim_config or ~servo_config, and %s", error.c_str());
+      return 1;
+    }
+    if (!have_sim) sim_path = share + "/config/sim.yaml";
+    if (!have_servo) servo_path = share + "/config/servo.yaml";
+  }
   SimConfig sim;
   ServoConfig servo;
   if (!loadSimConfig(sim_path, &sim, &error) || !loadServoConfig(servo_path, &servo, &error)) {

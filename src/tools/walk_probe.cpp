@@ -79,6 +79,7 @@
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback.h"
 #include "sim_config.h"
+#include "share_dir.h"
 #include "simulator.h"
 #include "yaml_config.h"
 
@@ -231,9 +232,9 @@ struct ErrorStats {
 
 int main(int argc, char** argv) {
   const auto wall_start = std::chrono::steady_clock::now();
-  std::string src = OMNI_GAIT_SOURCE_DIR;
-  std::string config_path, urdf_path = src + "/urdf/omni_gait.urdf", sim_path = src + "/config/sim.yaml",
-                           servo_path = src + "/config/servo.yaml", preset, trace_path, json_path, robot_path;
+  // --urdf, --sim, --servo default to the package's files (share_dir.h), looked up after the options.
+  std::string config_path, urdf_path, sim_path, servo_path, preset, trace_path, json_path, robot_path;
+  bool urdf_given = false, sim_given = false, servo_given = false;
   double rate = 100.0, restart_hold = 0.0;
   bool soft_start = false, finish_stop = false, start_in_place = false, check = false;
   double in_place_time = 0.0, started_at = 0.0;
@@ -258,11 +259,18 @@ int main(int argc, char** argv) {
       const auto eq = p.find('=');
       if (eq == std::string::npos) fail("--param takes NAME=VALUE, got '" + p + "'");
       params.emplace_back(p.substr(0, eq), parseNumber(p.substr(eq + 1), "--param", p));
-    } else if (a == "--urdf") urdf_path = val();
-    else if (a == "--robot") robot_path = val();
-    else if (a == "--sim") sim_path = val();
-    else if (a == "--servo") servo_path = val();
-    else if (a == "--preset") preset = val();
+    } else if (a == "--urdf") {
+      urdf_path = val();
+      urdf_given = true;
+    } else if (a == "--robot") {
+      robot_path = val();
+    } else if (a == "--sim") {
+      sim_path = val();
+      sim_given = true;
+    } else if (a == "--servo") {
+      servo_path = val();
+      servo_given = true;
+    } else if (a == "--preset") preset = val();
     else if (a == "--rate") rate = parseNumber(val(), "--rate", "");
     else if (a == "--trace") trace_path = val();
     else if (a == "--json") json_path = val();
@@ -289,6 +297,14 @@ int main(int argc, char** argv) {
   if (!(rate > 0 && rate <= 1000)) fail("--rate must be in (0, 1000] Hz");
   if (!imu_dropouts.empty() && feedback_path.empty()) fail("--imu-dropout needs --feedback");
   if (restart_hold < 0) fail("--restart-hold must be >= 0");
+  if (!urdf_given || !sim_given || !servo_given) {
+    std::string share_error;
+    const std::string share = omni_gait::packageShareDir(&share_error);
+    if (share.empty()) fail("no --urdf, --sim or --servo given, and " + share_error);
+    if (!urdf_given) urdf_path = share + "/urdf/omni_gait.urdf";
+    if (!sim_given) sim_path = share + "/config/sim.yaml";
+    if (!servo_given) servo_path = share + "/config/servo.yaml";
+  }
 
   omni_gait::GaitConfig gait;
   omni_gait::ArmConfig arms;
