@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.12)  # pkg-config's *_LINK_LIBRARIES
 project(omni_gait)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -31,13 +31,18 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros)
 find_package(Eigen3 REQUIRED)
 find_package(yaml-cpp REQUIRED)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)  # here once for the rostests of every part
+endif()
 
 add_message_files(FILES GaitState.msg)
 add_service_files(FILES Push.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
-# The engine's include dir only: its libraries here are the package's own (yaml loader, robot
-# layer, simulator), not an API. CFG_EXTRAS gives catkin users omni_gait::engine as well.
+# The engine's include dir only: the engine is header-only, and the libraries built here (yaml
+# loader, robot layer, simulator, node) are the package's own, not an API: no LIBRARIES, whatever
+# catkin_lint suggests. CFG_EXTRAS gives catkin users omni_gait::engine as well.
+#catkin_lint: ignore missing_export_lib
 catkin_package(
   INCLUDE_DIRS include
   CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
@@ -72,3 +77,8 @@ install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 install(DIRECTORY test/scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/scenarios
   FILES_MATCHING PATTERN "*.yaml")
+# Not installed, on purpose (catkin_lint would have them installed): the benchmarks bench_engine,
+# bench_sim, bench_node, programs for measuring in the devel space (README, "Tests and
+# benchmarks"); and the repository's development scripts (scripts/*.sh, count_results.py,
+# plot_*.py, urdf/make_urdf.py), which work on the clone and its workspace.
+#catkin_lint: ignore uninstalled_target uninstalled_script

@@ -31,6 +31,7 @@
   <exec_depend>message_runtime</exec_depend>
   <exec_depend>robot_state_publisher</exec_depend>
   <exec_depend>rosbash</exec_depend>
+  <exec_depend>rospack</exec_depend>  <!-- src/share_dir.h: `rospack find omni_gait` -->
   <exec_depend>rviz</exec_depend>
 
   <test_depend>rostest</test_depend>

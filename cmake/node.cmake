@@ -2,6 +2,9 @@
 add_library(omni_gait_node_lib STATIC
   src/node/node_params.cpp
   src/gait_node.cpp)
+# The node library is this package's own (not exported): catkin_lint's concern about exported
+# external paths does not apply, and its users (gait_node, tests) need the ROS headers with it.
+#catkin_lint: ignore_once external_interface_path
 target_include_directories(omni_gait_node_lib PUBLIC
   include src ${catkin_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(omni_gait_node_lib PUBLIC omni_gait_engine omni_gait_robot ${catkin_LIBRARIES} ${URDFDOM_LINK_LIBRARIES})
@@ -29,7 +32,6 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_node_units omni_gait_node_lib)
     target_compile_definitions(test_node_units PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
-  find_package(rostest REQUIRED)
   file(GLOB _omni_gait_node_tests ${PROJECT_SOURCE_DIR}/test/node/*.test)
   foreach(_t ${_omni_gait_node_tests})
     add_rostest(${_t} DEPENDENCIES gait_node gait_pattern)  # gait_node_values.test runs the CLI

@@ -7,5 +7,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(URDFDOM REQUIRED urdfdom)
 add_library(omni_gait_robot STATIC src/robot/robot_model.cpp src/robot/robot_yaml.cpp)
 target_include_directories(omni_gait_robot PUBLIC include src ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(omni_gait_robot PUBLIC omni_gait_engine omni_gait_yaml ${URDFDOM_LIBRARIES})
-target_link_directories(omni_gait_robot PUBLIC ${URDFDOM_LIBRARY_DIRS})
+# *_LINK_LIBRARIES: the libraries with their full paths, so no link directories are needed.
+target_link_libraries(omni_gait_robot PUBLIC omni_gait_engine omni_gait_yaml ${URDFDOM_LINK_LIBRARIES})

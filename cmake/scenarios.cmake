@@ -2,7 +2,6 @@
 # scenarios of test/scenarios/ (each run starts its own master, sim_node and gait_node).
 catkin_install_python(PROGRAMS scripts/run_scenario scripts/tune_gait DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING AND TARGET sim_node AND TARGET gait_node)
-  find_package(rostest REQUIRED)
   file(GLOB _omni_gait_scenario_tests ${PROJECT_SOURCE_DIR}/test/scenarios/*.test)
   foreach(_t ${_omni_gait_scenario_tests})
     add_rostest(${_t} DEPENDENCIES sim_node gait_node walk_probe gait_pattern)

@@ -6,12 +6,14 @@ add_library(omni_gait_sim STATIC
   src/sim/contacts.cpp
   src/sim/simulator.cpp
   src/sim/sim_robot.cpp)
+# src/sim beside the robot layer's src: the simulator's headers are included by their plain names
+# ("simulator.h"); none is installed, so the two ways to reach them confuse no user of the package.
+#catkin_lint: ignore ambiguous_include_path
 target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${URDFDOM_INCLUDE_DIRS})
 # The robot layer (omni_gait_robot) gives the simulator the joints' roles, the leg chains and the
 # start pose (sim_robot.h).
-target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES} yaml-cpp)
-target_link_directories(omni_gait_sim PUBLIC ${ODE_LIBRARY_DIRS} ${URDFDOM_LIBRARY_DIRS})
+target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot ${ODE_LINK_LIBRARIES} ${URDFDOM_LINK_LIBRARIES} yaml-cpp)
 
 add_executable(sim_node src/sim/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
@@ -37,10 +39,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim omni_gait_sim omni_gait_engine omni_gait_yaml omni_gait_robot gtest_main)
   target_compile_definitions(test_sim PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  find_package(rostest REQUIRED)
   add_rostest_gtest(test_sim_node test/sim/sim_node.test test/sim/test_sim_node.cpp)
   add_rostest(test/sim/sim_lockstep.test DEPENDENCIES test_sim_node)
-  if(OMNI_GAIT_BUILD_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/node.cmake)
+  if(OMNI_GAIT_BUILD_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/node.cmake")
     add_rostest(test/sim/sim_gait_lockstep.test DEPENDENCIES test_sim_node)  # needs gait_node
   endif()
   target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
