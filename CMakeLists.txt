@@ -29,7 +29,7 @@ endif()
 find_package(catkin REQUIRED COMPONENTS
   geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs
   tf2_ros)
-find_package(Eigen3 REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)  # its config: the target Eigen3::Eigen
 find_package(yaml-cpp REQUIRED)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)  # here once for the rostests of every part
@@ -61,11 +61,19 @@ if(OMNI_GAIT_BUILD_SIM OR OMNI_GAIT_BUILD_NODE)
   include(cmake/robot.cmake)  # URDF + robot.yaml -> joints, limits, legs (no ROS)
 endif()
 if(OMNI_GAIT_BUILD_SIM AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/sim.cmake")
+  # The simulator's include dir src/sim lies in the robot layer's src: its headers are included
+  # by their plain names ("simulator.h"); none is installed, so the two ways confuse no user.
+  #catkin_lint: ignore ambiguous_include_path
   include(cmake/sim.cmake)            # URDF + ODE simulator node
   include(cmake/tools.cmake)          # walk_probe (simulator core + engine)
 endif()
 if(OMNI_GAIT_BUILD_NODE)
+  # omni_gait_node_lib has the ROS include dirs PUBLIC for its users (gait_node, its tests): it is
+  # the package's own library, not exported, so catkin_lint's concern about exported external
+  # paths does not apply. For node.cmake only.
+  #catkin_lint: ignore external_interface_path
   include(cmake/node.cmake OPTIONAL)  # gait_node
+  #catkin_lint: report external_interface_path
   include(cmake/scenarios.cmake OPTIONAL)  # scenario runner and its rostests (needs sim_node)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)

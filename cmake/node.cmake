@@ -2,9 +2,6 @@
 add_library(omni_gait_node_lib STATIC
   src/node/node_params.cpp
   src/gait_node.cpp)
-# The node library is this package's own (not exported): catkin_lint's concern about exported
-# external paths does not apply, and its users (gait_node, tests) need the ROS headers with it.
-#catkin_lint: ignore_once external_interface_path
 target_include_directories(omni_gait_node_lib PUBLIC
   include src ${catkin_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(omni_gait_node_lib PUBLIC omni_gait_engine omni_gait_robot ${catkin_LIBRARIES} ${URDFDOM_LINK_LIBRARIES})

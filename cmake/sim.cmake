@@ -6,9 +6,6 @@ add_library(omni_gait_sim STATIC
   src/sim/contacts.cpp
   src/sim/simulator.cpp
   src/sim/sim_robot.cpp)
-# src/sim beside the robot layer's src: the simulator's headers are included by their plain names
-# ("simulator.h"); none is installed, so the two ways to reach them confuse no user of the package.
-#catkin_lint: ignore ambiguous_include_path
 target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${ODE_INCLUDE_DIRS}
   ${URDFDOM_INCLUDE_DIRS})
 # The robot layer (omni_gait_robot) gives the simulator the joints' roles, the leg chains and the
