@@ -29,7 +29,6 @@ if(CATKIN_ENABLE_TESTING)
     target_link_libraries(test_node_units omni_gait_node_lib)
     target_compile_definitions(test_node_units PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
-  find_package(rostest REQUIRED)
   file(GLOB _omni_gait_node_tests ${PROJECT_SOURCE_DIR}/test/node/*.test)
   foreach(_t ${_omni_gait_node_tests})
     add_rostest(${_t} DEPENDENCIES gait_node gait_pattern)  # gait_node_values.test runs the CLI
