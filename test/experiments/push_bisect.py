@@ -8,6 +8,7 @@ For each direction and push time the largest survived I is found by bisection on
 --resolution (assumes survival is monotone in I below the threshold; --check scans below it).
 
   /usr/bin/python3 test/experiments/push_bisect.py [--config F] [--preset stiff] [--param C17=0.05]... [--phases 6]
+                                                  [--feedback FEEDBACK.yaml] (closed loop, the balance feedback layer)
 The push times spread over one cycle of stepping in place (from the config unless --cycle).
 """
 import argparse
@@ -68,8 +69,10 @@ def main():
     ap.add_argument("--resolution", type=float, default=0.1)
     ap.add_argument("--only-max", action="store_true", help="only test --max in each case: survived or not")
     ap.add_argument("--json", default="")
+    ap.add_argument("--feedback", default="", help="closed loop: walk_probe --feedback FILE (config/feedback.yaml format)")
     a = ap.parse_args()
-    cfg_args = (["--preset", a.preset] if a.preset else []) + sum((["--param", p] for p in a.param), [])
+    cfg_args = (["--preset", a.preset] if a.preset else []) + sum((["--param", p] for p in a.param), []) + \
+        (["--feedback", a.feedback] if a.feedback else [])
     if not a.cycle:
         a.cycle = gait_cycle(a.config, cfg_args)
     times = [round(a.t0 + k * a.cycle / a.phases, 3) for k in range(a.phases)]
