@@ -3,8 +3,11 @@
 // installed program must not read the source tree, which may be gone or hold another version.
 //  1. Installed: the program is <prefix>/lib/omni_gait/NAME and its files are in
 //     <prefix>/share/omni_gait, where catkin installs package.xml beside them.
-//  2. Otherwise, e.g. in the devel space: `rospack find omni_gait`, i.e. ROS_PACKAGE_PATH of the
-//     sourced workspace (the source space there), as $(find omni_gait) in the launch files.
+//  2. In a catkin devel space: the program is <devel>/lib/omni_gait/NAME, and <devel>/.catkin lists
+//     the workspace's source spaces (catkin writes it): <src>/omni_gait, whether or not the
+//     workspace is sourced (the devel space is made to run from its sources).
+//  3. Otherwise: `rospack find omni_gait`, i.e. ROS_PACKAGE_PATH of the sourced workspace, as
+//     $(find omni_gait) in the launch files.
 #pragma once
 
 #include <sys/stat.h>
@@ -26,6 +29,21 @@ inline std::string packageShareDir(std::string* error) {
     for (int up = 0; up < 3; ++up) prefix = prefix.substr(0, prefix.rfind('/'));  // NAME, omni_gait, lib
     const std::string share = prefix + "/share/omni_gait";
     if (stat((share + "/package.xml").c_str(), &st) == 0) return share;
+    if (FILE* f = std::fopen((prefix + "/.catkin").c_str(), "r")) {  // a devel space
+      char buf[4096];
+      const std::size_t k = std::fread(buf, 1, sizeof buf - 1, f);
+      std::fclose(f);
+      std::string spaces(buf, k);
+      std::size_t from = 0;
+      while (from <= spaces.size()) {
+        std::size_t to = spaces.find(';', from);
+        if (to == std::string::npos) to = spaces.size();
+        std::string src = spaces.substr(from, to - from);
+        while (!src.empty() && (src.back() == '\n' || src.back() == '\r')) src.pop_back();
+        if (!src.empty() && stat((src + "/omni_gait/package.xml").c_str(), &st) == 0) return src + "/omni_gait";
+        from = to + 1;
+      }
+    }
   }
   std::string out;
   if (FILE* p = popen("rospack find omni_gait 2>/dev/null", "r")) {
