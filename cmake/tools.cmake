@@ -21,3 +21,7 @@ if(CATKIN_ENABLE_TESTING)
     CHECK_ROBOT_BIN="$<TARGET_FILE:check_robot>")
   add_dependencies(test_check_robot check_robot)
 endif()
+if(CATKIN_ENABLE_TESTING)
+  # The balance feedback against open loop on a push (walk_probe --feedback, config/feedback_sagittal.yaml).
+  add_rostest(test/feedback/feedback_push.test DEPENDENCIES walk_probe)
+endif()

@@ -1,0 +1,66 @@
+#!/usr/bin/env python3
+"""The feedback layer buys something (issue 15): stepping in place with config/nimbro_op_sim.yaml, a
+forward trunk push of 2.6 N s at t = 12 s (the reference has been learned by then) fells the
+open-loop gait and is survived with config/feedback_sagittal.yaml (measured with push_bisect.py:
+open loop falls from 2.5 N s at this phase, the feedback survives 3.1). With config/feedback.yaml
+(off) the closed-loop run is the open loop's, bit for bit.
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+HERE = os.path.dirname(os.path.realpath(__file__))
+PKG = os.path.dirname(os.path.dirname(HERE))
+
+
+def walk_probe():
+    """$WALK_PROBE, else the workspace's (devel/lib/omni_gait), as rosrun finds it."""
+    path = os.environ.get('WALK_PROBE')
+    if path:
+        return path
+    out = subprocess.run(['catkin_find', '--first-only', '--libexec', 'omni_gait', 'walk_probe'],
+                         capture_output=True, text=True)
+    return out.stdout.strip().splitlines()[0] if out.returncode == 0 and out.stdout.strip() else 'walk_probe'
+
+
+def run(*extra):
+    fd, path = tempfile.mkstemp(suffix='.json')
+    os.close(fd)
+    try:
+        args = [walk_probe(), '--config', os.path.join(PKG, 'config', 'nimbro_op_sim.yaml'),
+                '--segment', '0,0,0,17', '--push', '12,base_link,2.6,0,0,0.05', '--json', path] + list(extra)
+        p = subprocess.run(args, capture_output=True, text=True)
+        if p.returncode not in (0, 1):
+            raise RuntimeError('walk_probe failed: %s\n%s' % (' '.join(args), p.stderr))
+        with open(path) as f:
+            r = json.load(f)
+        r.pop('wall_time', None)
+        return r
+    finally:
+        os.unlink(path)
+
+
+class FeedbackPush(unittest.TestCase):
+    def test_a_push_that_fells_open_loop_is_survived_with_feedback(self):
+        open_loop = run()
+        closed = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'))
+        print('open loop: fell %s at %.2f s; feedback: fell %s, confidence %.2f' % (
+            open_loop['fell'], open_loop['fall_time'], closed['fell'], closed['feedback']['confidence']))
+        self.assertTrue(open_loop['fell'], 'the open-loop gait survived the push: the test no longer tests anything')
+        self.assertFalse(closed['fell'], 'with feedback the robot fell at %s s' % closed['fall_time'])
+        self.assertEqual(closed['feedback']['status'], 1)
+        self.assertGreater(closed['feedback']['confidence'], 0.5)
+
+    def test_feedback_off_is_open_loop(self):
+        off = run('--feedback', os.path.join(PKG, 'config', 'feedback.yaml'))
+        open_loop = run()
+        for k in ('fell', 'fall_time', 'final_pose', 'max_tilt', 'segments', 'pushes', 'tracking_error'):
+            self.assertEqual(off[k], open_loop[k], k)
+
+
+if __name__ == '__main__':
+    import rostest
+    rostest.rosrun('omni_gait', 'feedback_push', FeedbackPush, sys.argv)
