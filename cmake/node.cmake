@@ -1,13 +1,13 @@
 # The gait node issue: gait_node (roscpp), its URDF / rosparam loaders, tests and benchmark.
 add_library(omni_gait_node_lib STATIC
   src/node/node_params.cpp
-  src/gait_node.cpp)
+  src/node/gait_node.cpp)
 target_include_directories(omni_gait_node_lib PUBLIC
   include src ${catkin_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(omni_gait_node_lib PUBLIC omni_gait_engine omni_gait_robot ${catkin_LIBRARIES} ${URDFDOM_LINK_LIBRARIES})
 add_dependencies(omni_gait_node_lib ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
-add_executable(gait_node src/gait_node_main.cpp)
+add_executable(gait_node src/node/gait_node_main.cpp)
 target_link_libraries(gait_node omni_gait_node_lib)
 set_target_properties(gait_node PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})

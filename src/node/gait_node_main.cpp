@@ -31,7 +31,7 @@
 
 #include <cstring>
 
-#include "gait_node.h"
+#include "node/gait_node.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gait_node");

@@ -1,4 +1,4 @@
-#include "gait_node.h"
+#include "node/gait_node.h"
 
 #include <pthread.h>
 #include <sched.h>
