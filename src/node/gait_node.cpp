@@ -560,7 +560,7 @@ void GaitNode::controlLoop() {
     if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset, system clock set)
       dt = 0.0;
       next = now;
-      odom_x_ = odom_y_ = odom_yaw_ = 0.0;
+      odometry_.reset();
     }
     tick(now, dt);
     last = now;
@@ -641,16 +641,13 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   state_pub_.publish(state_msg_);
 
   // Open-loop odometry: the smoothed gait velocity in SI, integrated in the plane (midpoint yaw).
-  const Eigen::Vector3d v = out.V.cwiseProduct(live.max_velocity);
-  const double yaw_mid = odom_yaw_ + 0.5 * v.z() * dt;
-  odom_x_ += (std::cos(yaw_mid) * v.x() - std::sin(yaw_mid) * v.y()) * dt;
-  odom_y_ += (std::sin(yaw_mid) * v.x() + std::cos(yaw_mid) * v.y()) * dt;
-  odom_yaw_ = wrapPhase(odom_yaw_ + v.z() * dt);
+  const Eigen::Vector3d v = out.V.cwiseProduct(live.max_velocity);  // [m/s, m/s, rad/s]
+  odometry_.updateOpenLoop(v, dt);
   odom_msg_.header.stamp = now;
-  odom_msg_.pose.pose.position.x = odom_x_;
-  odom_msg_.pose.pose.position.y = odom_y_;
-  odom_msg_.pose.pose.orientation.z = std::sin(0.5 * odom_yaw_);
-  odom_msg_.pose.pose.orientation.w = std::cos(0.5 * odom_yaw_);
+  odom_msg_.pose.pose.position.x = odometry_.x();
+  odom_msg_.pose.pose.position.y = odometry_.y();
+  odom_msg_.pose.pose.orientation.z = std::sin(0.5 * odometry_.yaw());
+  odom_msg_.pose.pose.orientation.w = std::cos(0.5 * odometry_.yaw());
   odom_msg_.twist.twist.linear.x = v.x();
   odom_msg_.twist.twist.linear.y = v.y();
   odom_msg_.twist.twist.angular.z = v.z();

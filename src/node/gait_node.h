@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "node/node_params.h"
+#include "node/odometry.h"
 #include "node/realtime_buffer.h"
 #include "node/start_blend.h"
 #include "robot/robot_model.h"
@@ -152,7 +153,7 @@ class GaitNode {
   sensor_msgs::JointState joints_msg_;
   omni_gait::GaitState state_msg_;
   nav_msgs::Odometry odom_msg_;
-  double odom_x_ = 0.0, odom_y_ = 0.0, odom_yaw_ = 0.0;
+  Odometry odometry_;  // ~odom, open loop
   BalanceFeedback feedback_;  // the balance feedback (control thread after init)
   GaitOutput last_out_{};     // the engine's previous output, for the feedback
 
