@@ -21,6 +21,9 @@ namespace {
 
 constexpr double kParamPollRate = 5.0;  // [Hz]
 constexpr double kSilence = 1.0;        // /clock or joint_states silent for this long: said once [s]
+constexpr double kOutboxTime = 1.0;     // the tick -> publisher FIFO holds this many seconds of ticks [s]
+constexpr double kPublishPoll = 0.1;    // the publisher thread looks at the stop flag this often [s]
+constexpr double kUnpublishedWarningPeriod = 1.0;  // at most one warning per this wall time [s]
 
 std::uint8_t toMsg(MotionState s) {
   switch (s) {
@@ -57,6 +60,7 @@ GaitNode::GaitNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(
 GaitNode::~GaitNode() {
   stop_ = true;
   if (control_thread_.joinable()) control_thread_.join();
+  stopPublishing();
   if (param_thread_.joinable()) param_thread_.join();
 }
 
@@ -147,10 +151,8 @@ bool GaitNode::init(std::string* error) {
 
   // Output layout: right leg, left leg, then the arm joints present (the robot layer's).
   layout_ = robot::targetLayout(robot_);
-  joints_msg_.name = layout_.names;
-  joints_msg_.position.assign(layout_.slots.size(), 0.0);
   js_index_.clear();
-  for (std::size_t i = 0; i < layout_.slots.size(); ++i) js_index_[joints_msg_.name[i]] = i;
+  for (std::size_t i = 0; i < layout_.slots.size(); ++i) js_index_[layout_.names[i]] = i;
   js_positions_.assign(layout_.slots.size(), std::nan(""));
   blend_.reset(layout_.slots.size());
   // Where the engine starts (its halt pose) and how fast each joint may move, for the start blend.
@@ -166,9 +168,17 @@ bool GaitNode::init(std::string* error) {
                              : robot_.limits.arms[sl.side][sl.joint].velocity;
     }
   }
-  odom_msg_.header.frame_id = params_.node.odom_frame;
-  odom_msg_.child_frame_id = params_.node.base_frame;
-  odom_msg_.pose.pose.orientation.w = 1.0;
+  // The tick's messages: every slot of the FIFO holds them with their fixed parts (the joint
+  // names, room for the positions, the frames), so that the tick only writes numbers.
+  TickMessages prototype;
+  prototype.joints.name = layout_.names;
+  prototype.joints.position.assign(layout_.slots.size(), 0.0);
+  prototype.odom.header.frame_id = params_.node.odom_frame;
+  prototype.odom.child_frame_id = params_.node.base_frame;
+  prototype.odom.pose.pose.orientation.w = 1.0;
+  const std::size_t capacity = std::max<std::size_t>(16, static_cast<std::size_t>(std::lround(params_.node.rate * kOutboxTime)));
+  outbox_.reset(new SpscQueue<TickMessages>(capacity, prototype));
+  overflow_ = prototype;
 
   Live live;
   live.gait = valid;
@@ -208,10 +218,12 @@ void GaitNode::run() {
   ros::AsyncSpinner spinner(1);  // cmd_vel and ~walk_in_place
   spinner.start();
   param_thread_ = std::thread(&GaitNode::paramLoop, this);
+  publish_thread_ = std::thread(&GaitNode::publishLoop, this);  // before the first tick
   control_thread_ = std::thread(&GaitNode::controlLoop, this);
   ros::waitForShutdown();
   stop_ = true;
   control_thread_.join();
+  stopPublishing();
   param_thread_.join();
   spinner.stop();
 }
@@ -440,7 +452,7 @@ void GaitNode::jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg)
   std::lock_guard<std::mutex> lock(js_mutex_);
   for (std::size_t i = 0; i < q.size(); ++i)
     if (!std::isfinite(q[i])) {
-      js_missing_ = joints_msg_.name[i];
+      js_missing_ = layout_.names[i];
       return;
     }
   js_positions_.swap(q);
@@ -496,13 +508,13 @@ void GaitNode::startFromMeasured(const ros::Time& now) {
                                       ns.start_blend_time, ns.start_blend_tolerance, &worst, &largest);
   if (T <= 0.0) {
     ROS_INFO("gait_node: the measured joints are within %.3f rad of the halt pose (largest difference %.4f rad, "
-             "%s): starting from it", ns.start_blend_tolerance, largest, joints_msg_.name[worst].c_str());
+             "%s): starting from it", ns.start_blend_tolerance, largest, layout_.names[worst].c_str());
     return;
   }
   blend_.begin(measured.data(), T);
   ROS_INFO("gait_node: starting from the measured joints (t = %.3f s): blending to the halt pose over %.2f s "
            "(largest difference %.3f rad, %s) before following commands", now.toSec(), T, largest,
-           joints_msg_.name[worst].c_str());
+           layout_.names[worst].c_str());
 }
 
 bool GaitNode::waitUntil(const ros::Time& deadline, ros::Time* now) {
@@ -596,62 +608,116 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   const GaitOutput out = engine_->step(dt, in);
   last_out_ = out;
 
-  joints_msg_.header.stamp = now;
-  robot::targets(layout_, out, joints_msg_.position.data());  // sign x gait angle + offset
-  if (blending) blend_.apply(dt, joints_msg_.position.data());  // from the measured joints
-  joint_pub_.publish(joints_msg_);
+  // This tick's messages go into the next free slot of the FIFO to the publisher thread; when
+  // none is free they are filled all the same (into overflow_, discarded) and counted.
+  TickMessages* slot = outbox_->back();
+  TickMessages& msg = slot ? *slot : overflow_;
+  sensor_msgs::JointState& joints_msg = msg.joints;
+  omni_gait::GaitState& state_msg = msg.state;
+  nav_msgs::Odometry& odom_msg = msg.odom;
 
-  state_msg_.header.stamp = now;
-  state_msg_.motion_state = toMsg(out.state);
-  state_msg_.support_leg = toMsg(out.support);
-  state_msg_.tau = out.tau;
-  state_msg_.vx = out.V.x();
-  state_msg_.vy = out.V.y();
-  state_msg_.vphi = out.V.z();
-  state_msg_.blend = out.blend;
-  state_msg_.walk_in_place = in_place;
-  state_msg_.rejected_inputs = rejected_.load(std::memory_order_relaxed) + out.rejected_inputs;
+  joints_msg.header.stamp = now;
+  robot::targets(layout_, out, joints_msg.position.data());  // sign x gait angle + offset
+  if (blending) blend_.apply(dt, joints_msg.position.data());  // from the measured joints
+
+  state_msg.header.stamp = now;
+  state_msg.motion_state = toMsg(out.state);
+  state_msg.support_leg = toMsg(out.support);
+  state_msg.tau = out.tau;
+  state_msg.vx = out.V.x();
+  state_msg.vy = out.V.y();
+  state_msg.vphi = out.V.z();
+  state_msg.blend = out.blend;
+  state_msg.walk_in_place = in_place;
+  state_msg.rejected_inputs = rejected_.load(std::memory_order_relaxed) + out.rejected_inputs;
   const FeedbackState& fs = feedback_.state();
-  state_msg_.feedback_status = toMsg(fs.status);
-  state_msg_.feedback_gate = fs.gate;
-  state_msg_.fused_pitch = fs.fused.pitch;
-  state_msg_.fused_roll = fs.fused.roll;
-  state_msg_.fused_pitch_rate = fs.rate.x();
-  state_msg_.fused_roll_rate = fs.rate.y();
-  state_msg_.reference_pitch = fs.reference[0];
-  state_msg_.reference_roll = fs.reference[1];
-  state_msg_.reference_confidence = fs.confidence;
-  state_msg_.deviation_pitch = fs.deviation.x();
-  state_msg_.deviation_roll = fs.deviation.y();
-  state_msg_.feedback_learning = fs.learning;
-  state_msg_.feedback_dropouts = fs.dropouts;
-  state_msg_.feedback_rejected_samples = fs.rejected_samples;
+  state_msg.feedback_status = toMsg(fs.status);
+  state_msg.feedback_gate = fs.gate;
+  state_msg.fused_pitch = fs.fused.pitch;
+  state_msg.fused_roll = fs.fused.roll;
+  state_msg.fused_pitch_rate = fs.rate.x();
+  state_msg.fused_roll_rate = fs.rate.y();
+  state_msg.reference_pitch = fs.reference[0];
+  state_msg.reference_roll = fs.reference[1];
+  state_msg.reference_confidence = fs.confidence;
+  state_msg.deviation_pitch = fs.deviation.x();
+  state_msg.deviation_roll = fs.deviation.y();
+  state_msg.feedback_learning = fs.learning;
+  state_msg.feedback_dropouts = fs.dropouts;
+  state_msg.feedback_rejected_samples = fs.rejected_samples;
   const FeedbackCorrection& fc = fs.correction;
-  state_msg_.correction_arm_pitch = fc.arm_pitch;
-  state_msg_.correction_arm_roll = fc.arm_roll;
-  state_msg_.correction_leg_pitch = fc.leg_pitch;
-  state_msg_.correction_leg_roll = fc.leg_roll;
-  state_msg_.correction_foot_pitch = fc.foot_pitch;
-  state_msg_.correction_foot_roll = fc.foot_roll;
-  state_msg_.correction_support_foot_pitch = fc.support_foot_pitch;
-  state_msg_.correction_support_foot_roll = fc.support_foot_roll;
-  state_msg_.correction_phase_rate = fc.phase_rate;
-  state_msg_.correction_step_sagittal = fc.step_sagittal;
-  state_msg_.correction_step_lateral = fc.step_lateral;
-  state_pub_.publish(state_msg_);
+  state_msg.correction_arm_pitch = fc.arm_pitch;
+  state_msg.correction_arm_roll = fc.arm_roll;
+  state_msg.correction_leg_pitch = fc.leg_pitch;
+  state_msg.correction_leg_roll = fc.leg_roll;
+  state_msg.correction_foot_pitch = fc.foot_pitch;
+  state_msg.correction_foot_roll = fc.foot_roll;
+  state_msg.correction_support_foot_pitch = fc.support_foot_pitch;
+  state_msg.correction_support_foot_roll = fc.support_foot_roll;
+  state_msg.correction_phase_rate = fc.phase_rate;
+  state_msg.correction_step_sagittal = fc.step_sagittal;
+  state_msg.correction_step_lateral = fc.step_lateral;
 
   // Open-loop odometry: the smoothed gait velocity in SI, integrated in the plane (midpoint yaw).
   const Eigen::Vector3d v = out.V.cwiseProduct(live.max_velocity);  // [m/s, m/s, rad/s]
   odometry_.updateOpenLoop(v, dt);
-  odom_msg_.header.stamp = now;
-  odom_msg_.pose.pose.position.x = odometry_.x();
-  odom_msg_.pose.pose.position.y = odometry_.y();
-  odom_msg_.pose.pose.orientation.z = std::sin(0.5 * odometry_.yaw());
-  odom_msg_.pose.pose.orientation.w = std::cos(0.5 * odometry_.yaw());
-  odom_msg_.twist.twist.linear.x = v.x();
-  odom_msg_.twist.twist.linear.y = v.y();
-  odom_msg_.twist.twist.angular.z = v.z();
-  odom_pub_.publish(odom_msg_);
+  odom_msg.header.stamp = now;
+  odom_msg.pose.pose.position.x = odometry_.x();
+  odom_msg.pose.pose.position.y = odometry_.y();
+  odom_msg.pose.pose.orientation.z = std::sin(0.5 * odometry_.yaw());
+  odom_msg.pose.pose.orientation.w = std::cos(0.5 * odometry_.yaw());
+  odom_msg.twist.twist.linear.x = v.x();
+  odom_msg.twist.twist.linear.y = v.y();
+  odom_msg.twist.twist.angular.z = v.z();
+
+  if (slot) outbox_->push();
+  else unpublished_.fetch_add(1, std::memory_order_relaxed);
+  outbox_wakeup_.notify();
+}
+
+// ---------------------------------------------------------------- publisher thread
+
+void GaitNode::publishLoop() {
+  // Not real-time: publish() serializes (allocating) and takes roscpp's locks. The thread runs in
+  // the scheduling class of roscpp's own threads, which it inherits from main (SCHED_FIFO at
+  // ~realtime_priority - 1 when that is set), so that under a real-time setup the targets do not
+  // wait behind ordinary processes; the control thread never waits for it in any case.
+  std::uint64_t reported = 0;
+  ros::WallTime last_warning;
+  // Says how many ticks were not published (outbox_ full), at most once a period, and at the end.
+  auto report = [&](bool final) {
+    const std::uint64_t lost = unpublished_.load(std::memory_order_relaxed);
+    if (lost == reported) return;
+    const ros::WallTime t = ros::WallTime::now();
+    if (!final && !last_warning.isZero() && (t - last_warning).toSec() < kUnpublishedWarningPeriod) return;
+    ROS_WARN("gait_node: the publisher thread fell behind the control thread: the joint_targets, ~state and ~odom "
+             "of %llu more tick(s) were not published (%llu so far; the hand-off holds %zu ticks)",
+             static_cast<unsigned long long>(lost - reported), static_cast<unsigned long long>(lost),
+             outbox_->capacity());
+    reported = lost;
+    last_warning = t;
+  };
+  for (;;) {
+    // The flag first: whatever the control thread pushed before it ended is published below.
+    const bool stopping = publish_stop_.load(std::memory_order_acquire);
+    while (TickMessages* m = outbox_->front()) {
+      joint_pub_.publish(m->joints);  // tick order; each slot once
+      state_pub_.publish(m->state);
+      odom_pub_.publish(m->odom);
+      outbox_->pop();
+      report(false);  // here too: a publisher thread that falls behind may never see outbox_ empty
+    }
+    report(stopping);
+    if (stopping) return;
+    outbox_wakeup_.wait(kPublishPoll);  // rung by every tick; the time-out only bounds a stop's wait
+  }
+}
+
+void GaitNode::stopPublishing() {
+  if (!publish_thread_.joinable()) return;
+  publish_stop_.store(true, std::memory_order_release);
+  outbox_wakeup_.notify();
+  publish_thread_.join();
 }
 
 }  // namespace node

@@ -2,7 +2,8 @@
 //
 // Threads: the control thread runs the tick at ~rate on ROS time (wall clock, or /clock under
 // use_sim_time, reacting to each /clock message at once so a lock-stepping simulator is answered
-// without delay); one spinner thread serves cmd_vel, joint_states and ~walk_in_place; the
+// without delay); the publisher thread publishes what each tick computed (joint_targets, ~state,
+// ~odom); one spinner thread serves cmd_vel, joint_states and ~walk_in_place; the
 // parameter thread polls the private namespace at 5 Hz with one getParam, validates, and hands
 // accepted sets to the tick, and watches the node's surroundings (joint_targets without a
 // subscriber, /clock or joint_states gone silent), saying once what changed.
@@ -11,7 +12,19 @@
 // measured joints are away from the halt pose, the targets blend from them to it (StartBlend,
 // ~start_blend_time) with the engine held halted, before any command is followed.
 // Data reaches the tick only through RealtimeBuffer (lock-free) and atomics; the tick neither
-// logs, locks, allocates (except inside roscpp's publish), nor touches the parameter server.
+// logs, locks, allocates, publishes, nor touches the parameter server.
+//
+// Publishing off the control thread: ros::Publisher::publish serializes (allocating) and takes
+// roscpp's locks, which a network thread may hold while preempted. So the tick fills its three
+// messages in place in a slot of a lock-free FIFO (SpscQueue, preallocated, one second of ticks)
+// and rings a Wakeup (a semaphore post: no lock, no wait); the publisher thread wakes, publishes
+// each slot's joint_targets, ~state and ~odom in tick order and frees it. Every tick is published
+// once, in order, with its stamp and contents as computed. Under use_sim_time too: a lock-stepping
+// simulator waits for each tick's joint_targets before the next /clock, so at most one tick is in
+// flight and the message sequence is the same as when the tick published itself; only one
+// thread wake-up is added to the lock-step's round trip. If the FIFO is ever full (the publisher
+// thread stalled for a second), the tick's messages are counted, not published, and the
+// publisher thread says how many (at most once a second).
 //
 // Balance feedback (feedback.h, off by default): while ~feedback/enabled is true the node
 // subscribes to `imu` (sensor_msgs/Imu; the parameter thread subscribes and unsubscribes when it
@@ -40,7 +53,9 @@
 #include "node/node_params.h"
 #include "node/odometry.h"
 #include "node/realtime_buffer.h"
+#include "node/spsc_queue.h"
 #include "node/start_blend.h"
+#include "node/wakeup.h"
 #include "robot/robot_model.h"
 #include "omni_gait/GaitState.h"
 #include "omni_gait/engine.h"
@@ -80,7 +95,18 @@ class GaitNode {
     std::uint64_t seq = 0;                         ///< 0: none received yet
   };
 
+  /// Everything one tick publishes, filled in place by the tick (names, frames fixed at init).
+  struct TickMessages {
+    sensor_msgs::JointState joints;  ///< joint_targets
+    omni_gait::GaitState state;      ///< ~state
+    nav_msgs::Odometry odom;         ///< ~odom
+  };
+
   void controlLoop();
+  /// The publisher thread (not real-time): publishes the ticks' messages until stopPublishing().
+  void publishLoop();
+  /// After the control thread has ended: publishes what is left and joins the publisher thread.
+  void stopPublishing();
   bool waitUntil(const ros::Time& deadline, ros::Time* now);
   void tick(const ros::Time& now, double dt);
   void paramLoop();
@@ -150,14 +176,18 @@ class GaitNode {
   bool lost_subscriber_ = false;  // parameter thread
 
   // Tick state (control thread only), pre-allocated.
-  sensor_msgs::JointState joints_msg_;
-  omni_gait::GaitState state_msg_;
-  nav_msgs::Odometry odom_msg_;
   Odometry odometry_;  // ~odom, open loop
   BalanceFeedback feedback_;  // the balance feedback (control thread after init)
   GaitOutput last_out_{};     // the engine's previous output, for the feedback
 
-  std::thread control_thread_, param_thread_;
+  // Control thread -> publisher thread: each tick's messages, in order.
+  std::unique_ptr<SpscQueue<TickMessages>> outbox_;  // built in init (its size needs ~rate)
+  TickMessages overflow_;                            // control thread: filled when outbox_ is full
+  Wakeup outbox_wakeup_;                             // rung by the tick after each push
+  std::atomic<std::uint64_t> unpublished_{0};        // ticks not published: outbox_ was full
+  std::atomic<bool> publish_stop_{false};            // set after the control thread has ended
+
+  std::thread control_thread_, param_thread_, publish_thread_;
   std::atomic<bool> stop_{false};
 };
 

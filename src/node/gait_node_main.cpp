@@ -23,7 +23,8 @@
 //             ~joint_states_timeout (2 s of waiting for joint_states once a publisher is connected),
 //             at start only
 // Said once each (outside the tick): joint_targets without a subscriber any more, /clock or
-// joint_states silent for 1 s, a live parameter deleted (re-published with the value in force).
+// joint_states silent for 1 s, a live parameter deleted (re-published with the value in force);
+// at most once a second: ticks not published because the publisher thread fell behind.
 // Bad start-up input (robot_description, URDF, parameters): one FATAL line, exit status 1.
 #include <pthread.h>
 #include <ros/ros.h>
@@ -36,8 +37,9 @@
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gait_node");
   // ~realtime_priority > 0: every thread that roscpp and the node start from here on (network
-  // polling, the cmd_vel spinner) runs SCHED_FIFO one below the control thread, so none of them
-  // holds a roscpp lock the control thread waits for while preempted (priority inversion).
+  // polling, the cmd_vel spinner, the publisher thread) runs SCHED_FIFO one below the control
+  // thread, so none of them holds a roscpp lock the control thread waits for while preempted
+  // (priority inversion), and the published targets do not wait behind ordinary processes.
   // The parameter thread drops back to SCHED_OTHER. Read before the first NodeHandle starts ROS.
   int priority = 0;
   if (ros::param::get("~realtime_priority", priority) && priority > 1 && priority <= 99) {
