@@ -229,8 +229,11 @@ class Determinism(unittest.TestCase):
             for t in ('/joint_targets', '/gait_joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
                       '/gait_node/state', '/gait_node/odom', '/cmd_vel', '/tf', '/clock'):
                 self.assertIn(t, counts, 'bag %s: no %s (has %s)' % (path, t, sorted(counts)))
-            self.assertGreaterEqual(counts['/joint_targets'], ticks - 1, counts)
-            self.assertLessEqual(counts['/joint_targets'], ticks + 1, counts)
+            self.assertGreaterEqual(counts['/gait_joint_targets'], ticks - 1, counts)
+            self.assertLessEqual(counts['/gait_joint_targets'], ticks + 1, counts)
+            # The relay's publisher appears only when the run starts (it starts the lock-step), so
+            # the recorder may connect to it a tick or two late.
+            self.assertGreaterEqual(counts['/joint_targets'], ticks - 5, counts)
             self.assertGreaterEqual(counts['/sim_node/ground_truth'], ticks - 1, counts)
             self.assertEqual(info['/joint_targets'].msg_type, 'sensor_msgs/JointState')
             self.assertEqual(info['/gait_node/state'].msg_type, 'omni_gait/GaitState')
