@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -114,11 +115,17 @@ bool readTextFile(const std::string& path, const std::string& what, std::string*
   return true;
 }
 
+const std::vector<std::string>& nodeParamKeys() {
+  static const std::vector<std::string> keys{
+      "rate",          "max_velocity",          "cmd_timeout",          "joint_names",       "joint_offsets",
+      "start_blend_time", "start_blend_tolerance", "joint_states_timeout", "max_command_ratio", "max_joint_speed",
+      "realtime_priority", "odom_frame",          "base_frame"};
+  return keys;
+}
+
 bool isNodeParamKey(const std::string& key) {
-  return key == "rate" || key == "max_velocity" || key == "cmd_timeout" || key == "joint_names" || key == "joint_offsets" ||
-         key == "joint_map" || key == "start_blend_time" || key == "start_blend_tolerance" ||
-         key == "joint_states_timeout" || key == "max_command_ratio" || key == "max_joint_speed" ||
-         key == "realtime_priority" || key == "odom_frame" || key == "base_frame";
+  const std::vector<std::string>& keys = nodeParamKeys();
+  return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
 bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "omni_gait/config.h"
 #include "omni_gait/feedback_config.h"
@@ -16,8 +17,12 @@ namespace omni_gait {
 /// refused too (a device such as /dev/zero never ends).
 bool readTextFile(const std::string& path, const std::string& what, std::string* text, std::string* error);
 
-/// Keys a gait configuration file may hold that are the gait node's, not the engine's; the
-/// loader accepts and skips them.
+/// The gait node's own parameters (beside the engine's gait and arm parameters and `feedback`):
+/// the one list of them. A gait configuration file may hold them (loadConfigYaml accepts and
+/// skips them); gait_node reads every one (a test checks that it knows each, node_params.cpp).
+const std::vector<std::string>& nodeParamKeys();
+
+/// True for a key of nodeParamKeys().
 bool isNodeParamKey(const std::string& key);
 
 /// Loads `path`: a YAML map of C1-C27, Ct0, Ct1, nominal_period and arm_* keys to numbers, on top

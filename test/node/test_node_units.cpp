@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <atomic>
 #include <fstream>
+#include <map>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -13,6 +15,7 @@
 #include "node/node_params.h"
 #include "node/realtime_buffer.h"
 #include "robot/robot_model.h"
+#include "yaml_config.h"
 
 using namespace omni_gait;
 using namespace omni_gait::node;
@@ -170,6 +173,46 @@ TEST(UrdfRobot, BadInputsGiveOneLine) {
                                 "<origin xyz=\"0 0 0\" rpy=\"0 0 0\"/><axis xyz=\"0 1 0\"/>\n    <limit lower=\"-1.5\"");
   EXPECT_FALSE(parseRobot(zero, {}, &r, &error, nullptr));
   EXPECT_NE(error.find("shank"), std::string::npos) << error;
+}
+
+TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
+  // nodeParamKeys() (yaml_config.h) is what a gait config file may hold for the node; the node
+  // must know each (none reported unknown) and only those (another is).
+  const std::map<std::string, std::function<void(XmlRpc::XmlRpcValue&)>> sample{
+      {"rate", [](XmlRpc::XmlRpcValue& v) { v = 50.0; }},
+      {"max_velocity", [](XmlRpc::XmlRpcValue& v) { v["x"] = 0.2; }},
+      {"cmd_timeout", [](XmlRpc::XmlRpcValue& v) { v = 1.0; }},
+      {"joint_names", [](XmlRpc::XmlRpcValue& v) { v["right_knee"] = std::string("right_knee"); }},
+      {"joint_offsets", [](XmlRpc::XmlRpcValue& v) { v["right_knee"] = 0.0; }},
+      {"start_blend_time", [](XmlRpc::XmlRpcValue& v) { v = 1.0; }},
+      {"start_blend_tolerance", [](XmlRpc::XmlRpcValue& v) { v = 0.1; }},
+      {"joint_states_timeout", [](XmlRpc::XmlRpcValue& v) { v = 1.0; }},
+      {"max_command_ratio", [](XmlRpc::XmlRpcValue& v) { v = 2.0; }},
+      {"max_joint_speed", [](XmlRpc::XmlRpcValue& v) { v = 8.0; }},
+      {"realtime_priority", [](XmlRpc::XmlRpcValue& v) { v = 0; }},
+      {"odom_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("odom"); }},
+      {"base_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("base_link"); }},
+  };
+  for (const std::string& key : omni_gait::nodeParamKeys()) {
+    auto it = sample.find(key);
+    ASSERT_NE(it, sample.end()) << "no sample value for the node key " << key << " in this test";
+    XmlRpc::XmlRpcValue ns;
+    it->second(ns[key]);
+    ParamSet p;
+    std::string error;
+    std::vector<std::string> unknown;
+    EXPECT_TRUE(readParams(ns, &p, &error, &unknown)) << key << ": " << error;
+    EXPECT_TRUE(unknown.empty()) << "gait_node does not read " << key << ", which config files may hold";
+  }
+  EXPECT_EQ(sample.size(), omni_gait::nodeParamKeys().size());
+  XmlRpc::XmlRpcValue ns;
+  ns["joint_map"] = 1.0;  // once accepted by the YAML loader, never read by the node
+  ParamSet p;
+  std::string error;
+  std::vector<std::string> unknown;
+  ASSERT_TRUE(readParams(ns, &p, &error, &unknown)) << error;
+  EXPECT_EQ(unknown, std::vector<std::string>{"joint_map"});
+  EXPECT_FALSE(omni_gait::isNodeParamKey("joint_map"));
 }
 
 TEST(NodeParams, ReadsNumbersAndNamespaces) {
