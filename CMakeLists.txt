@@ -1,4 +1,4 @@
-cmake_minimum_required(VERSION 3.10)
+cmake_minimum_required(VERSION 3.12)  # pkg-config's *_LINK_LIBRARIES
 project(omni_gait)
 
 if(NOT CMAKE_BUILD_TYPE)
@@ -8,50 +8,89 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
+option(OMNI_GAIT_ENGINE_ONLY "Plain CMake: only the header-only engine (omni_gait::engine), even with catkin" OFF)
+option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator and the tools on it (catkin only)" ON)
+option(OMNI_GAIT_BUILD_NODE "Build the gait node (catkin only)" ON)
+
+# Without catkin (not installed, hidden with -DCMAKE_DISABLE_FIND_PACKAGE_catkin=TRUE, or
+# OMNI_GAIT_ENGINE_ONLY) this is a plain CMake project of the engine alone: CMake and Eigen are all
+# it needs. catkin_lint lints catkin packages only, hence the pragmas: catkin is optional here on
+# purpose, and the plain branch is no catkin build.
+if(NOT OMNI_GAIT_ENGINE_ONLY)
+  #catkin_lint: ignore_once missing_required
+  find_package(catkin QUIET)
+endif()
+if(NOT catkin_FOUND)
+  #catkin_lint: skip
+  include(cmake/engine_only.cmake)
+  return()
+endif()
+
 find_package(catkin REQUIRED COMPONENTS
-  roscpp std_msgs sensor_msgs geometry_msgs nav_msgs std_srvs rosgraph_msgs tf2_ros tf2_msgs
-  message_generation)
-find_package(Eigen3 REQUIRED)
+  geometry_msgs message_generation nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs std_srvs tf2_msgs
+  tf2_ros)
+find_package(Eigen3 REQUIRED NO_MODULE)  # its config: the target Eigen3::Eigen
 find_package(yaml-cpp REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(ODE REQUIRED ode)
-pkg_check_modules(URDFDOM REQUIRED urdfdom)
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)  # here once for the rostests of every part
+endif()
+
+# The Python package omni_gait (python/omni_gait, setup.py); its binding: cmake/python.cmake.
+catkin_python_setup()
 
 add_message_files(FILES GaitState.msg)
 add_service_files(FILES Push.srv)
-generate_messages(DEPENDENCIES std_msgs geometry_msgs)
+generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
+# The engine's include dir only: the engine is header-only, and the libraries built here (yaml
+# loader, robot layer, simulator, node) are the package's own, not an API: no LIBRARIES, whatever
+# catkin_lint suggests. CFG_EXTRAS gives catkin users omni_gait::engine as well.
+#catkin_lint: ignore missing_export_lib
 catkin_package(
   INCLUDE_DIRS include
-  CATKIN_DEPENDS message_runtime roscpp std_msgs geometry_msgs sensor_msgs nav_msgs std_srvs
-    rosgraph_msgs
-  DEPENDS EIGEN3)
+  CATKIN_DEPENDS geometry_msgs message_runtime nav_msgs roscpp rosgraph_msgs sensor_msgs std_msgs
+    std_srvs
+  DEPENDS EIGEN3
+  CFG_EXTRAS omni_gait-extras.cmake)  # from cmake/omni_gait-extras.cmake.in
 
 # The gait engine: header-only, standard library and Eigen only (no ROS).
-add_library(omni_gait_engine INTERFACE)
-target_include_directories(omni_gait_engine INTERFACE include ${EIGEN3_INCLUDE_DIR})
+include(cmake/engine_target.cmake)
 
 # One file per part of the project, each owned by its issue.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
-# The robot layer (no ROS): URDF + robot description (robot.yaml) -> joint names, signs, zero
-# offsets, limits, sagittal leg lengths, halt pose, targets. Used by gait_node, walk_probe, the
-# simulator (src/sim/sim_robot.h: roles, leg chains, start pose) and check_robot (and through it by
-# run_scenario and tune_gait).
-add_library(omni_gait_robot STATIC src/robot/robot_model.cpp src/robot/robot_yaml.cpp)
-target_include_directories(omni_gait_robot PUBLIC include src ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(omni_gait_robot PUBLIC omni_gait_engine omni_gait_yaml ${URDFDOM_LIBRARIES})
-target_link_directories(omni_gait_robot PUBLIC ${URDFDOM_LIBRARY_DIRS})
-option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator" ON)
-option(OMNI_GAIT_BUILD_NODE "Build the gait node" ON)
-if(OMNI_GAIT_BUILD_SIM AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/sim.cmake)
+include(cmake/packaging.cmake)  # the engine alone with plain CMake: its install, find_package test
+# urdfdom (the robot layer) and ODE (the simulator) are needed only by the parts that use them.
+if(OMNI_GAIT_BUILD_SIM OR OMNI_GAIT_BUILD_NODE)
+  include(cmake/robot.cmake)  # URDF + robot.yaml -> joints, limits, legs (no ROS)
+endif()
+if(OMNI_GAIT_BUILD_SIM AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/sim.cmake")
+  # The simulator's include dir src/sim lies in the robot layer's src: its headers are included
+  # by their plain names ("simulator.h"); none is installed, so the two ways confuse no user.
+  #catkin_lint: ignore ambiguous_include_path
   include(cmake/sim.cmake)            # URDF + ODE simulator node
   include(cmake/tools.cmake)          # walk_probe (simulator core + engine)
 endif()
 if(OMNI_GAIT_BUILD_NODE)
+  # omni_gait_node_lib has the ROS include dirs PUBLIC for its users (gait_node, its tests): it is
+  # the package's own library, not exported, so catkin_lint's concern about exported external
+  # paths does not apply. For node.cmake only.
+  #catkin_lint: ignore external_interface_path
   include(cmake/node.cmake OPTIONAL)  # gait_node
+  #catkin_lint: report external_interface_path
   include(cmake/scenarios.cmake OPTIONAL)  # scenario runner and its rostests (needs sim_node)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
+include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
+# What the installed programs and launch files read at run time, in the package's share folder as in
+# the source tree ($(find omni_gait)/..., rospack, src/share_dir.h): config/, launch/, urdf/ (rviz/:
+# sim.cmake), and the scenarios of test/scenarios (demo.launch's tour, run_scenario's examples).
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
+install(DIRECTORY test/scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/scenarios
+  FILES_MATCHING PATTERN "*.yaml")
+# Not installed, on purpose (catkin_lint would have them installed): the benchmarks bench_engine,
+# bench_sim, bench_node, programs for measuring in the devel space (README, "Tests and
+# benchmarks"); and the repository's development scripts (scripts/*.sh, count_results.py,
+# plot_*.py, urdf/make_urdf.py), which work on the clone and its workspace.
+#catkin_lint: ignore uninstalled_target uninstalled_script

@@ -1,4 +1,5 @@
 # The simulator issue: URDF + ODE simulator core (no ROS), sim_node, tests and benchmark.
+pkg_check_modules(ODE REQUIRED ode)  # here, so that only a build with the simulator needs ODE
 add_library(omni_gait_sim STATIC
   src/sim/sim_config.cpp
   src/sim/urdf_world.cpp
@@ -9,13 +10,11 @@ target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${
   ${URDFDOM_INCLUDE_DIRS})
 # The robot layer (omni_gait_robot) gives the simulator the joints' roles, the leg chains and the
 # start pose (sim_robot.h).
-target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot ${ODE_LIBRARIES} ${URDFDOM_LIBRARIES} yaml-cpp)
-target_link_directories(omni_gait_sim PUBLIC ${ODE_LIBRARY_DIRS} ${URDFDOM_LIBRARY_DIRS})
+target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot ${ODE_LINK_LIBRARIES} ${URDFDOM_LINK_LIBRARIES} yaml-cpp)
 
 add_executable(sim_node src/sim/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_node omni_gait_sim omni_gait_yaml ${catkin_LIBRARIES})
-target_compile_definitions(sim_node PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(sim_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 set_target_properties(sim_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS sim_node RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -37,10 +36,9 @@ if(CATKIN_ENABLE_TESTING)
   target_link_libraries(test_sim omni_gait_sim omni_gait_engine omni_gait_yaml omni_gait_robot gtest_main)
   target_compile_definitions(test_sim PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-  find_package(rostest REQUIRED)
   add_rostest_gtest(test_sim_node test/sim/sim_node.test test/sim/test_sim_node.cpp)
   add_rostest(test/sim/sim_lockstep.test DEPENDENCIES test_sim_node)
-  if(OMNI_GAIT_BUILD_NODE AND EXISTS ${PROJECT_SOURCE_DIR}/cmake/node.cmake)
+  if(OMNI_GAIT_BUILD_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/node.cmake")
     add_rostest(test/sim/sim_gait_lockstep.test DEPENDENCIES test_sim_node)  # needs gait_node
   endif()
   target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
