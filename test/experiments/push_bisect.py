@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Largest push survived while walking in place, per direction and push phase (walk_probe, open loop).
+"""Largest push survived while walking in place (or walking: --walk), per direction and push phase
+(walk_probe, open loop or with --feedback).
 
-The robot steps in place (segment 0,0,0) from t = 0; at t_push an impulse I (world frame, N s) hits
+The robot steps in place (segment 0,0,0; --walk vx,vy,vphi: walks at that gait velocity) from t = 0; at t_push an impulse I (world frame, N s) hits
 base_link's centre of mass over --duration s; the run goes on for --after s. "Survived" = the
 simulator's fall flag (tilt > 60 deg or base below half its standing height) stays off.
 For each direction and push time the largest survived I is found by bisection on [0, --max] down to
@@ -22,19 +23,22 @@ DIRS = {"forward": (1, 0, 0), "backward": (-1, 0, 0), "left": (0, 1, 0), "right"
 
 def survives(impulse, direction, t_push, a, cfg_args):
     ix, iy, iz = (impulse * c for c in DIRS[direction])
-    args = ["--segment", "0,0,0,%g" % (t_push + a.after),
+    args = ["--segment", "%s,%g" % (a.walk, t_push + a.after),
             "--push", "%g,base_link,%g,%g,%g,%g" % (t_push, ix, iy, iz, a.duration)] + cfg_args
     r = probe.run(args, getattr(a, "config", None) or probe.CONFIG)
     return not r["fell"], r
 
 
-def gait_cycle(config, cfg_args):
-    """The stepping-in-place cycle of `config` [s]: 2 pi / (C25 x time scale / T0) (eq. (24) at V = 0)."""
+def gait_cycle(config, cfg_args, walk="0,0,0"):
+    """The gait cycle of `config` at gait velocity `walk` [s]: 2 pi / ((C25 + |Vx| C26 + |Vy| C27) x
+    time scale / T0) (eq. (24), V~ within its bound)."""
     import yaml
     with open(config) as f:
         c = yaml.safe_load(f)
+    vx, vy = (abs(float(x)) for x in walk.split(",")[:2])
     r = probe.run(["--segment", "0,0,0,0.1"] + cfg_args, config)
-    return 2 * 3.141592653589793 / (c.get("C25", 0.09) * r.get("time_scale", 1.0) / c.get("nominal_period", 0.01))
+    step = c.get("C25", 0.09) + vx * c.get("C26", 0.008) + vy * c.get("C27", 0.0)
+    return 2 * 3.141592653589793 / (step * r.get("time_scale", 1.0) / c.get("nominal_period", 0.01))
 
 
 def bisect(direction, t_push, a, cfg_args):
@@ -70,11 +74,12 @@ def main():
     ap.add_argument("--only-max", action="store_true", help="only test --max in each case: survived or not")
     ap.add_argument("--json", default="")
     ap.add_argument("--feedback", default="", help="closed loop: walk_probe --feedback FILE (config/feedback.yaml format)")
+    ap.add_argument("--walk", default="0,0,0", help="gait velocity V~ vx,vy,vphi while pushed (default 0,0,0: in place)")
     a = ap.parse_args()
     cfg_args = (["--preset", a.preset] if a.preset else []) + sum((["--param", p] for p in a.param), []) + \
         (["--feedback", a.feedback] if a.feedback else [])
     if not a.cycle:
-        a.cycle = gait_cycle(a.config, cfg_args)
+        a.cycle = gait_cycle(a.config, cfg_args, a.walk)
     times = [round(a.t0 + k * a.cycle / a.phases, 3) for k in range(a.phases)]
     results = {}
     if a.only_max:
@@ -101,7 +106,7 @@ def main():
                   (d, tp, tau, lo, "%.2f" % hi if hi is not None else ">max"), flush=True)
         s = [x["survived"] for x in results[d]]
         print("%-8s min %.2f  max %.2f N s" % (d, min(s), max(s)), flush=True)
-    example = probe.shell(["--segment", "0,0,0,%g" % (times[0] + a.after),
+    example = probe.shell(["--segment", "%s,%g" % (a.walk, times[0] + a.after),
                            "--push", "%g,base_link,IX,IY,IZ,%g" % (times[0], a.duration)] + cfg_args)
     print("command per run:", example)
     if a.json:
