@@ -22,6 +22,9 @@ namespace omni_gait {
 /// The folder, without a trailing '/'; "" with *error saying why when there is none.
 inline std::string packageShareDir(std::string* error) {
   struct stat st;
+  auto chomp = [](std::string* s) {  // a line's end, as files and commands write it
+    while (!s->empty() && (s->back() == '\n' || s->back() == '\r')) s->pop_back();
+  };
   char exe[4096];
   const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe);
   if (n > 0 && n < static_cast<ssize_t>(sizeof exe)) {
@@ -39,7 +42,7 @@ inline std::string packageShareDir(std::string* error) {
         std::size_t to = spaces.find(';', from);
         if (to == std::string::npos) to = spaces.size();
         std::string src = spaces.substr(from, to - from);
-        while (!src.empty() && (src.back() == '\n' || src.back() == '\r')) src.pop_back();
+        chomp(&src);
         if (!src.empty() && stat((src + "/omni_gait/package.xml").c_str(), &st) == 0) return src + "/omni_gait";
         from = to + 1;
       }
@@ -51,7 +54,7 @@ inline std::string packageShareDir(std::string* error) {
     std::size_t k;
     while ((k = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, k);
     const int status = pclose(p);
-    while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
+    chomp(&out);
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && !out.empty() && stat(out.c_str(), &st) == 0) return out;
   }
   *error = "cannot find the omni_gait package: not installed (no share/omni_gait beside this program) and "

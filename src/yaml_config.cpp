@@ -117,9 +117,9 @@ bool readTextFile(const std::string& path, const std::string& what, std::string*
 
 const std::vector<std::string>& nodeParamKeys() {
   static const std::vector<std::string> keys{
-      "rate",          "max_velocity",          "cmd_timeout",          "joint_names",       "joint_offsets",
-      "start_blend_time", "start_blend_tolerance", "joint_states_timeout", "max_command_ratio", "max_joint_speed",
-      "realtime_priority", "odom_frame",          "base_frame"};
+      "rate", "max_velocity", "cmd_timeout", "joint_names", "joint_offsets", "start_blend_time",
+      "start_blend_tolerance", "joint_states_timeout", "max_command_ratio", "max_joint_speed",
+      "realtime_priority", "odom_frame", "base_frame"};
   return keys;
 }
 

@@ -199,7 +199,6 @@ class GaitEngine {
   }
 
   void start(const ValidConfig& valid) {
-    for (std::size_t i = 0; i < kNumGaitParams; ++i) rates_[i] = gaitParams()[i].slew_rate;
     active_ = from_ = target_ = valid.get();
     speed_limit_ = target_speeds_ = valid.speeds();
     time_scale_ = target_time_scale_ = valid.timeScale().factor;
@@ -253,9 +252,8 @@ class GaitEngine {
     time_scale_ = std::fmin(time_scale_, target_time_scale_);  // the slower of the two while slewing
     updateMaxSpeed();
     double duration = options_.min_transition;
-    for (std::size_t i = 0; i < kNumGaitParams; ++i) {
-      const auto m = gaitParams()[i].member;
-      duration = std::max(duration, std::fabs(target_.*m - from_.*m) / rates_[i]);
+    for (const ParamInfo& p : gaitParams()) {
+      duration = std::max(duration, std::fabs(target_.*(p.member) - from_.*(p.member)) / p.slew_rate);
     }
     transition_time_ = duration;
     transition_elapsed_ = 0.0;
@@ -566,7 +564,6 @@ class GaitEngine {
   }
 
   EngineOptions options_;
-  std::array<double, kNumGaitParams> rates_{};
   GaitConfig active_{}, from_{}, target_{};
   JointSpeeds speed_limit_{}, target_speeds_{};
   double time_scale_ = 1.0, target_time_scale_ = 1.0;  // phase-rate factor in force / of target_

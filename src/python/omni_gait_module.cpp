@@ -68,6 +68,17 @@ void setParam(const std::string& name, double value, omni_gait::GaitConfig* gait
   }
 }
 
+/// The robot layer's reading of a URDF file and its optional robot description (robot.yaml) into
+/// `*model`; returns the URDF text. ValueError with the tools' line on a bad file or robot.
+std::string loadRobot(const std::string& urdf, const std::string& robot, omni_gait::robot::RobotModel* model) {
+  std::string xml = readFile(urdf, "URDF"), err;
+  omni_gait::robot::RobotConfig rc;
+  if (!robot.empty() && !omni_gait::robot::loadRobotConfig(robot, &rc, &err)) fail(err);
+  std::vector<std::string> notes;
+  if (!omni_gait::robot::parseRobot(xml, rc, model, &err, &notes)) fail(urdf + ": " + err);
+  return xml;
+}
+
 py::array_t<double> vec(const double* v, py::ssize_t n) {
   py::array_t<double> a(n);
   for (py::ssize_t i = 0; i < n; ++i) a.mutable_at(i) = v[i];
@@ -91,11 +102,7 @@ class PyGaitEngine {
     for (const auto& kv : params) setParam(kv.first, kv.second, &gait_, &arms_);
     omni_gait::EngineOptions opt;
     if (!urdf.empty()) {
-      const std::string xml = readFile(urdf, "URDF");
-      omni_gait::robot::RobotConfig rc;
-      if (!robot.empty() && !omni_gait::robot::loadRobotConfig(robot, &rc, &err)) fail(err);
-      std::vector<std::string> notes;
-      if (!omni_gait::robot::parseRobot(xml, rc, &model_, &err, &notes)) fail(urdf + ": " + err);
+      loadRobot(urdf, robot, &model_);
       opt = omni_gait::robot::engineOptions(model_, arms_, omni_gait::EngineOptions{}.max_joint_speed);
       layout_ = omni_gait::robot::targetLayout(model_);
     } else {
@@ -190,12 +197,8 @@ class PySimulator {
       if (!servo_cfg.presets.count(preset)) fail("no servo preset '" + preset + "'");
       servo_cfg.preset = preset;
     }
-    const std::string xml = readFile(urdf, "URDF");
-    omni_gait::robot::RobotConfig rc;
-    if (!robot.empty() && !omni_gait::robot::loadRobotConfig(robot, &rc, &err)) fail(err);
     omni_gait::robot::RobotModel model;
-    std::vector<std::string> notes;
-    if (!omni_gait::robot::parseRobot(xml, rc, &model, &err, &notes)) fail(urdf + ": " + err);
+    const std::string xml = loadRobot(urdf, robot, &model);
     // The start pose (as walk_probe and sim_node): `start`, with the sim config's start_positions
     // on top.
     std::map<std::string, double> pose = start;

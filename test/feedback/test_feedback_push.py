@@ -12,18 +12,17 @@ import sys
 import tempfile
 import unittest
 
+from roslib.packages import find_node
+
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
 
 
 def walk_probe():
-    """$WALK_PROBE, else the workspace's (devel/lib/omni_gait), as rosrun finds it."""
-    path = os.environ.get('WALK_PROBE')
-    if path:
-        return path
-    out = subprocess.run(['catkin_find', '--first-only', '--libexec', 'omni_gait', 'walk_probe'],
-                         capture_output=True, text=True)
-    return out.stdout.strip().splitlines()[0] if out.returncode == 0 and out.stdout.strip() else 'walk_probe'
+    """The workspace's walk_probe, as the other tests find the package's programs."""
+    found = find_node('omni_gait', 'walk_probe')
+    assert found, 'walk_probe not found: build the workspace'
+    return found[0]
 
 
 def run(*extra):

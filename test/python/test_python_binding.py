@@ -15,6 +15,7 @@ import sys
 import unittest
 
 import numpy as np
+from roslib.packages import find_node
 
 import omni_gait
 
@@ -27,12 +28,10 @@ SERVO = os.path.join(PKG, 'config', 'servo.yaml')
 
 
 def tool(name):
-    """A tool of the workspace: beside the binding's devel space (devel/lib/omni_gait/NAME)."""
-    devel_lib = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(omni_gait._omni_gait.__file__))))
-    path = os.path.join(devel_lib, 'omni_gait', name)
-    if not os.path.exists(path):
-        raise unittest.SkipTest('no %s at %s' % (name, path))
-    return path
+    """A program of the workspace, as the other tests find the package's programs."""
+    found = find_node('omni_gait', name)
+    assert found, '%s not found: build the workspace' % name
+    return found[0]
 
 
 class Engine(unittest.TestCase):
