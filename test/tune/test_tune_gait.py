@@ -2,10 +2,12 @@
 """Tests of tune_gait (scripts/tune_gait), small searches on short scenarios (in-process backend).
 
     test_tune_gait.py search      a deliberately bad start config (Table I's step height and
-                                  frequency, which falls) is improved by an 8-trial search; outputs; failed trials
+                                  frequency, which falls) is improved by an 8-trial search; outputs; failed trials;
+                                  early stop scores what it completes bit for bit and stops only losers
     test_tune_gait.py resume      a search interrupted like Ctrl-C keeps its trials and finishes when
                                   run again; the interrupted trial is run again; trial determinism
-    test_tune_gait.py spec        malformed specs: exit status 2, one line naming the field, nothing run
+    test_tune_gait.py spec        malformed specs: exit status 2, one line naming the field, nothing run;
+                                  the early stop's rules and score bound
 """
 import csv
 import importlib.machinery
@@ -176,6 +178,71 @@ class Search(unittest.TestCase):
         self.assertIn('failed: invalid parameter combination', p.stdout)
 
 
+    def test_early_stop_scores_what_it_completes_bit_for_bit_and_stops_only_losers(self):
+        """early_stop: trials stop after a fall or when their bound is below the best; every trial is then
+        scored again in full (evaluate() without early stop): the completed ones get the same score to
+        the last bit, each stopped one fell while a trial without a fall was done, or scores below the
+        best, and the chosen best is the best of the full scores."""
+        import argparse
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_early_')
+        left = write(os.path.join(tmp, 'left.yaml'), {
+            'duration': 4.0, 'commands': [{'at': 0.0, 'walk_in_place': True}, {'at': 1.5, 'vy': 0.1}]})
+        spec_path = write(os.path.join(tmp, 'spec.yaml'), {
+            'study': 'early', 'storage': 'early.db', 'start_config': bad_start(tmp),
+            'parameters': {'C8': {'low': 0.04, 'high': 0.3}},
+            'scenarios': [{'file': scenario(tmp, 4.0)}, {'file': left}], 'trials': 12, 'workers': 1, 'seed': 3,
+            'verify': 'none', 'output': 'out', 'early_stop': True})
+        p, wall = run(spec_path)
+        print(p.stdout)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        tune = load_tune()
+        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
+                                  robot=None, servo_config=None, early_stop=None)
+        spec = tune.load_spec(spec_path, none)
+        self.assertTrue(spec['early_stop'])
+        trials = study_trials(os.path.join(tmp, 'early.db'), 'early')
+        self.assertEqual(len(trials), 12)
+        states = [t.state.name for t in trials]
+        self.assertEqual(trials[0].state.name, 'COMPLETE')            # the start config is never stopped
+        self.assertGreaterEqual(states.count('PRUNED'), 2, states)
+        self.assertGreaterEqual(states.count('COMPLETE'), 2, states)
+        full = {}
+        for t in trials:
+            full[t.number] = tune.evaluate(spec, t.params)
+        feasible_full = [n for n, (v, per) in full.items() if not tune.fallen_in(per)]
+        best_full = max(feasible_full, key=lambda n: (full[n][0], -n))
+        done_before = []   # the complete trials before each stopped one (one worker: in number order)
+        for t in trials:
+            score, per = full[t.number]
+            if t.state.name == 'COMPLETE':
+                self.assertEqual(t.value, score, 'trial %d: not the same score' % t.number)
+                self.assertEqual(bool(t.user_attrs['feasible']), not tune.fallen_in(per))
+                done_before.append(t)
+                continue
+            self.assertEqual(t.state.name, 'PRUNED')
+            why = t.user_attrs['fail_reason']
+            self.assertTrue(why.startswith('stopped early after 1 run: '), why)   # 2 scenarios: after the first
+            ok = [d for d in done_before if d.user_attrs['feasible']]
+            if 'fell' in why:
+                self.assertTrue(tune.fallen_in(per), 'trial %d stopped for a fall it did not have' % t.number)
+                self.assertTrue(ok, 'trial %d stopped for a fall before any trial without one' % t.number)
+            else:
+                self.assertIn('can reach at most', why)
+                top = max(ok or done_before, key=lambda d: d.value)
+                bound = float(why.split('at most ')[1].split(',')[0])
+                self.assertLess(score, top.value, 'trial %d scores %r in full, not below #%d' % (t.number, score, top.number))
+                self.assertLessEqual(score, bound + 1e-4, 'trial %d: the bound %r is below its score %r' % (
+                    t.number, bound, score))
+            self.assertNotEqual(t.number, best_full)
+        with open(os.path.join(tmp, 'out', 'summary.json')) as f:
+            summ = json.load(f)
+        self.assertEqual(summ['best']['number'], best_full)
+        self.assertEqual(summ['trials_stopped_early'], states.count('PRUNED'))
+        with open(os.path.join(tmp, 'out', 'best.yaml')) as f:
+            self.assertIn('%d stopped early' % states.count('PRUNED'), f.read())
+        self.assertIn('stopped early after 1 run', p.stdout)
+
+
 class Resume(unittest.TestCase):
     def test_interrupted_search_resumes_without_losing_a_trial(self):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_resume_')
@@ -332,6 +399,9 @@ class Spec(unittest.TestCase):
     def test_warm_start_from_itself(self):
         self.bad(lambda s, t: s.update(storage='x.db', warm_start={'study': 'bad', 'storage': 'x.db'}), 'warm_start')
 
+    def test_bad_early_stop(self):
+        self.bad(lambda s, t: s.update(early_stop='yes'), 'early_stop')
+
     def test_bad_backend(self):
         self.bad(lambda s, t: s.update(backend='gazebo'), 'backend')
 
@@ -384,6 +454,71 @@ class Spec(unittest.TestCase):
         write(path, s)
         spec = tune.load_spec(path, cli)
         self.assertEqual(spec['base_robot'].leg_joints()[3], 'right_knee')
+
+    def test_early_stop_rules(self):
+        """stop_reason(): a trial stops only when it can no longer become best_trial(); score_bound()
+        is never below the score the trial ends with (random trials, any order of the runs)."""
+        import random
+        import optuna
+        optuna.logging.set_verbosity(optuna.logging.WARNING)
+        tune = load_tune()
+        D = optuna.distributions.FloatDistribution(0.0, 1.0)
+
+        def study_of(*trials):
+            st = optuna.create_study(direction='maximize')
+            for value, feasible, x in trials:
+                st.add_trial(optuna.trial.create_trial(
+                    params={'C8': 0.5}, distributions={'C8': D}, value=value,
+                    user_attrs={'feasible': feasible, 'scenarios': {'_calibration': {'x': x}}}))
+            return st
+        spec = {'min_max_velocity': {}}
+        R = tune.stop_reason
+        self.assertIsNone(R(spec, study_of(), -100.0, ['fwd'], {}))            # nothing to lose against
+        ok = study_of((0.5, True, 0.3), (0.9, False, 0.3))
+        self.assertIn('fell (fwd) while trial #0 has no fall', R(spec, ok, 5.0, ['fwd'], {}))
+        self.assertIn('at most 0.4000, below trial #0 (0.5000)', R(spec, ok, 0.4, [], {}))
+        self.assertIsNone(R(spec, ok, 0.5, [], {}))                            # a tie is not beaten
+        self.assertIsNone(R(spec, ok, 0.6, [], {}))
+        fell = study_of((0.5, False, 0.3))                                     # every trial fell so far
+        self.assertIsNone(R(spec, fell, -9.0, [], {}))   # it may be the first without a fall: chosen whatever its score
+        self.assertIn('below trial #0', R(spec, fell, 0.4, ['left'], {}))    # it fell too: scores compete
+        self.assertIsNone(R(spec, fell, 0.6, ['left'], {}))
+        mmv = {'min_max_velocity': {'x': 0.25}}
+        fast = study_of((0.5, True, 0.3))
+        self.assertIn('below min_max_velocity', R(mmv, fast, 9.0, [], {'x': 0.2}))
+        self.assertIsNone(R(mmv, fast, 0.6, [], {'x': 0.3}))
+        self.assertIn('below trial #0', R(mmv, fast, 0.4, [], {'x': 0.3}))
+        slow = study_of((0.5, True, 0.2))                                      # none reaches it yet
+        self.assertIsNone(R(mmv, slow, -9.0, [], {'x': 0.3}))   # the first fast enough: chosen whatever its score
+        self.assertIn('below trial #0', R(mmv, slow, 0.4, [], {'x': 0.2}))
+        self.assertIn('while trial #0 has no fall', R(mmv, slow, 9.0, ['fwd'], {'x': 0.3}))
+
+        rng = random.Random(5)
+        for _ in range(400):
+            n_sc, n_rob, n_cal = rng.randint(1, 5), rng.randint(1, 4), rng.randint(0, 3)
+            obj = dict(tune.OBJECTIVE_DEFAULTS, speed=rng.choice([0.0, 0.5, 1.0, 2.0]))
+            rnd = None if n_rob == 1 else {'score': rng.choice(['worst', 'quantile']), 'quantile': rng.random()}
+            sp = {'scenarios': [{'weight': rng.choice([0.5, 1.0, 2.0, 3.0])} for _ in range(n_sc)],
+                  'objective': obj, 'randomize': rnd}
+            robots = [{'name': 'nominal'}] + [{'name': 'robot%d' % i} for i in range(1, n_rob)]
+            cal = [-rng.random() * 3.0 for _ in range(n_cal)]
+            # A scenario's score: at most obj.speed (a speed ratio term <= 1, minus penalties).
+            run_scores = [[obj['speed'] * rng.random() - rng.random() * rng.choice([0.0, 0.1, 4.0]) for _ in range(n_sc)]
+                          for _ in robots]
+            scores, bounds, partial = [], [], []
+            for i, robot in enumerate(robots):
+                total, wsum = (sum(cal), float(n_cal)) if i == 0 else (0.0, 0.0)
+                partial.append((total, wsum))
+                for e, sc in zip(sp['scenarios'], run_scores[i]):
+                    total += e['weight'] * sc
+                    wsum += e['weight']
+                    partial[-1] = (total, wsum)
+                    bounds.append(tune.score_bound(sp, robots, list(partial), cal))
+                scores.append(total / wsum)
+            final = tune.combine(scores, rnd)
+            for b in bounds:
+                self.assertGreaterEqual(b, final - 1e-12 * max(1.0, abs(final)))
+            self.assertAlmostEqual(bounds[-1], final, places=12)               # all run: the score itself
 
     def test_min_max_velocity_picks_the_best_trial_fast_enough(self):
         """min_max_velocity: the best trial without a fall whose calibrated speeds reach it, a header
