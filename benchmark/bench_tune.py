@@ -6,6 +6,9 @@
                             [--trials-csv tune/results/nimbro_op_sim_robust_a_trials.csv]
                             [--trials 30] [--workers 2] [--rounds 1] [--modes plain,early]
 
+Wall time depends on the machine's load (printed); the CPU seconds per trial (tune_gait, its
+workers and their walk_probe runs) much less.
+
 Each round runs `tune_gait SPEC --workers W --verify none` once per mode (plain: as the spec says,
 early: with --early-stop) on a new study that holds the same queue: the spec's start config and
 then the parameters of the first --trials rows of --trials-csv (a search's trials.csv, in trial
@@ -21,6 +24,7 @@ import importlib.machinery
 import importlib.util
 import json
 import os
+import resource
 import shutil
 import subprocess
 import sys
@@ -86,6 +90,7 @@ def main(argv):
     scores = {m: {} for m in modes}   # mode -> params key -> list of scores
     best = {m: [] for m in modes}
     rates = {m: [] for m in modes}
+    cpus = {m: [] for m in modes}   # CPU seconds per trial (all processes): less sensitive to load
     for rnd in range(args.rounds):
         for mode in modes:
             tmp = tempfile.mkdtemp(prefix='omni_gait_bench_tune_')
@@ -96,8 +101,11 @@ def main(argv):
                        '--trials', str(args.trials + 1), '--workers', str(args.workers), '--verify', 'none',
                        '--quiet'] + (['--early-stop'] if mode == 'early' else [])
                 t0 = time.time()
+                r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
                 p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
                 wall = time.time() - t0
+                r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+                cpu = (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)   # tune_gait, workers, walk_probe
                 if p.returncode != 0:
                     print('bench_tune: tune_gait failed (%d): %s' % (p.returncode, p.stderr.strip()), file=sys.stderr)
                     return 1
@@ -114,11 +122,13 @@ def main(argv):
                 best[mode].append((json.dumps(b['params'], sort_keys=True), b['score'], b['feasible']))
                 rate = 3600.0 * len(trials) / wall
                 rates[mode].append(rate)
+                cpus[mode].append(cpu / len(trials))
                 stopped_after = [int(t.user_attrs.get('fail_reason', 'after 0 ').split('after ')[1].split(' ')[0])
                                  for t in pruned]
-                print('round %d %-5s: %6.1f s wall, %6.1f trials/hour (%.1f s per trial and worker), %d scored, '
-                      '%d stopped early (after %s runs), best %s %.6f%s; load %s' % (
-                          rnd + 1, mode, wall, rate, wall * args.workers / len(trials), len(done), len(pruned),
+                print('round %d %-5s: %6.1f s wall, %6.1f trials/hour (%.1f s per trial and worker), CPU %.1f s per '
+                      'trial, %d scored, %d stopped early (after %s runs), best %s %.6f%s; load %s' % (
+                          rnd + 1, mode, wall, rate, wall * args.workers / len(trials), cpu / len(trials), len(done),
+                          len(pruned),
                           ','.join(map(str, stopped_after)) or '-', 'trial #%d' % b['number'], b['score'],
                           '' if b['feasible'] else ' (fell)', ' '.join('%.2f' % x for x in os.getloadavg())),
                       flush=True)
@@ -134,6 +144,8 @@ def main(argv):
                             else 'DIFFERENT: %r' % (best,)))
         ra, rc = sum(rates[a]) / len(rates[a]), sum(rates[c]) / len(rates[c])
         print('throughput: %s %.1f, %s %.1f trials/hour: x%.2f' % (a, ra, c, rc, rc / ra))
+        ca, cc = sum(cpus[a]) / len(cpus[a]), sum(cpus[c]) / len(cpus[c])
+        print('CPU per trial: %s %.2f s, %s %.2f s: x%.2f fewer' % (a, ca, c, cc, ca / cc))
     return 0
 
 
