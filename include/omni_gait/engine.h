@@ -269,6 +269,12 @@ class GaitEngine {
   /// [1].
   double timeScale() const { return time_scale_; }
 
+  /// Ticks on which leg `side` (0 right, 1 left) was held within its joints' position limits in
+  /// leg space (keepLegWithinLimits), and the smallest part of the way from its halt pose to its
+  /// pattern it was allowed then [1] (1: never limited). For a log outside the tick.
+  std::uint64_t positionLimitedTicks(Side side) const { return position_limited_[static_cast<int>(side)]; }
+  double positionLimitReach(Side side) const { return position_limit_reach_[static_cast<int>(side)]; }
+
   /// The per-joint speed limit of the continuity guarantee in force now [rad/s].
   const JointSpeeds& speedLimit() const { return speed_limit_; }
 
@@ -420,6 +426,7 @@ class GaitEngine {
     legInterfaces(out.leg_params, options_.geometry, out.legs);
 
     if (!options_.pure) {
+      for (int s = 0; s < 2; ++s) keepLegWithinLimits(s, c, &out);
       // Joint limits, then the continuity guarantee: no joint faster than its bound
       // (max_speed_flat_: its physical limit, and its own steady full-speed pattern speed at the
       // time scale). Where a limb's step would exceed a bound, the whole limb's step is shortened
@@ -527,6 +534,52 @@ class GaitEngine {
   static constexpr Limb kLimbs[4] = {{0, LegJoints::kSize}, {LegJoints::kSize, LegJoints::kSize},
                                      {12, ArmJoints::kSize}, {12 + ArmJoints::kSize, ArmJoints::kSize}};
   static constexpr double kNoStep = 1e300;  ///< a limb that may not move at all (dt = 0)
+  static constexpr int kLimitHalvings = 16;  ///< bisection steps of keepLegWithinLimits()
+  /// True when every joint of leg `s` is within its position limits.
+  bool legWithinLimits(int s, const LegJoints& q) const {
+    bool in = true;
+    for (int j = 0; j < LegJoints::kSize; ++j) {
+      const int i = s * LegJoints::kSize + j;
+      in &= q[j] >= lower_[i] && q[j] <= upper_[i];
+    }
+    return in;
+  }
+
+  /// Position limits in leg space (beyond the paper): a leg whose joints would leave their
+  /// [lower, upper] moves along the straight line in leg space from its halt pose towards its
+  /// pattern only as far as every joint stays within its limits (bisection, kLimitHalvings
+  /// halvings: within 2^-kLimitHalvings of the line), so that the joints sent keep the Leg
+  /// Interface's relations, eqs. (1)-(9): the knee of the extension, the sole's orientation of the
+  /// foot angles (a clamped knee alone would tilt the sole and pull the foot back). leg_params
+  /// says where the leg went. A halt pose itself outside the limits (ValidConfig refuses none of
+  /// these) leaves the leg to the per-joint clamp, as before. Real-time: at most kLimitHalvings + 1
+  /// Leg Interface evaluations, only on a tick where a limit acts.
+  void keepLegWithinLimits(int s, const GaitConfig& c, GaitOutput* out) {
+    if (legWithinLimits(s, out->legs[s])) return;
+    const LegParams halt = haltPosition(c, legSign(static_cast<Side>(s)));
+    if (!legWithinLimits(s, legInterface(halt, options_.geometry))) return;
+    const LegParams want = out->leg_params[s];
+    auto along = [&](double f) {
+      LegParams p;
+      p.eta = halt.eta + f * (want.eta - halt.eta);
+      p.leg_roll = halt.leg_roll + f * (want.leg_roll - halt.leg_roll);
+      p.leg_pitch = halt.leg_pitch + f * (want.leg_pitch - halt.leg_pitch);
+      p.leg_yaw = halt.leg_yaw + f * (want.leg_yaw - halt.leg_yaw);
+      p.foot_roll = halt.foot_roll + f * (want.foot_roll - halt.foot_roll);
+      p.foot_pitch = halt.foot_pitch + f * (want.foot_pitch - halt.foot_pitch);
+      return p;
+    };
+    double lo = 0.0, hi = 1.0;  // within the limits at lo, beyond them at hi
+    for (int k = 0; k < kLimitHalvings; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (legWithinLimits(s, legInterface(along(mid), options_.geometry)) ? lo : hi) = mid;
+    }
+    out->leg_params[s] = along(lo);
+    out->legs[s] = legInterface(out->leg_params[s], options_.geometry);
+    ++position_limited_[s];
+    position_limit_reach_[s] = std::fmin(position_limit_reach_[s], lo);
+  }
+
   static void flatten(const GaitOutput& o, double* q) {
     for (int s = 0; s < 2; ++s) {
       for (int j = 0; j < LegJoints::kSize; ++j) q[s * LegJoints::kSize + j] = o.legs[s][j];
@@ -585,6 +638,10 @@ class GaitEngine {
   bool feedback_on_ = false;       // an active correction this tick
   bool feedback_tail_ = false;     // joints still returning from a correction
   std::uint64_t rejected_feedback_ = 0;
+  // Position limits in leg space (keepLegWithinLimits): ticks per leg where they acted, and the
+  // smallest part of the way from the halt pose to the pattern a leg was allowed [1].
+  std::array<std::uint64_t, 2> position_limited_{};
+  std::array<double, 2> position_limit_reach_{1.0, 1.0};
 };
 
 }  // namespace omni_gait

@@ -264,3 +264,101 @@ TEST(Continuity, AKneeLimitKeepsTheSoleFlatAndTheSwingDirection) {
   EXPECT_GT(swing_ticks, 100);
   EXPECT_EQ(backward_ticks, 0);
 }
+
+// Position limits act in leg space (issue 13: "position limits clamp in the abstract leg space,
+// not joint by joint"): with the knee's, the hip pitch's or the ankle pitch's range cut to 60 % of
+// what the walk asks beyond the halt pose, every target stays within its limits, the joints sent
+// are the Leg Interface of the leg_params the output reports (the leg stays one consistent leg;
+// but on the ticks where the continuity limiter shortens its step), the sole stays parallel to the trunk within 0.02 rad and the swing foot never moves backward
+// while walking forward. The same limit applied joint by joint tilts the sole beyond 0.02 rad.
+TEST(Continuity, PositionLimitsActInLegSpaceNotJointByJoint) {
+  GaitConfig c;  // as the knee speed test: flat feet, the feasibility note's step height and frequency
+  c.C4 = 0.0;
+  c.C5 = 0.0;
+  c.C8 = 0.12;
+  c.C9 = 0.048;
+  c.C25 = 0.0754;
+  const LegGeometry g;
+  auto input = [](int k) {
+    GaitInput in;
+    in.walk = k < 2600;
+    in.velocity = k < 1200 ? Eigen::Vector3d(1, 0, 0) : k < 2000 ? Eigen::Vector3d(0.3, -0.8, 0.5) : Eigen::Vector3d(-0.6, 0, 0);
+    return in;
+  };
+  auto tilt = [&](const LegJoints& q) {
+    const test_util::Fk f = test_util::forward(q, g.thigh, g.shank);
+    return std::acos(std::min(1.0, (f.foot * Eigen::Vector3d::UnitZ()).z()));
+  };
+  // The free walk: each joint's range over the run.
+  std::vector<GaitOutput> free_run;
+  {
+    GaitEngine free(c);
+    for (int k = 0; k < 3000; ++k) free_run.push_back(free.step(0.01, input(k)));
+  }
+  const char* names[] = {"hip_yaw", "hip_roll", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
+  for (const int j : {3, 2, 4}) {
+    std::array<double, 2> h{}, lo{}, hi{};
+    std::array<JointLimit, 2> cut{};
+    for (int s = 0; s < 2; ++s) {
+      h[s] = legInterface(haltPosition(c, legSign(static_cast<Side>(s))), g)[j];
+      lo[s] = hi[s] = h[s];
+      for (const GaitOutput& o : free_run) {
+        lo[s] = std::min(lo[s], o.legs[s][j]);
+        hi[s] = std::max(hi[s], o.legs[s][j]);
+      }
+      if (hi[s] - h[s] > h[s] - lo[s]) cut[s].upper = h[s] + 0.6 * (hi[s] - h[s]);
+      else cut[s].lower = h[s] - 0.6 * (h[s] - lo[s]);
+    }
+    EngineOptions opt;
+    for (int s = 0; s < 2; ++s) opt.limits.legs[s][j] = cut[s];
+    GaitEngine engine(c, opt);
+    double worst_tilt = 0.0, worst_beyond = 0.0, worst_mismatch = 0.0, clamped_tilt = 0.0;
+    int swing_ticks = 0, backward_ticks = 0, mismatch_ticks = 0;
+    GaitOutput prev = engine.step(0.01, GaitInput{});
+    for (int k = 0; k < 3000; ++k) {
+      const GaitOutput o = engine.step(0.01, input(k));
+      for (int s = 0; s < 2; ++s) {
+        const JointLimit& l = cut[s];
+        worst_beyond = std::max({worst_beyond, o.legs[s][j] - l.upper, l.lower - o.legs[s][j]});
+        const LegJoints from_params = legInterface(o.leg_params[s], g);
+        double mismatch = 0.0;
+        for (int i = 0; i < 6; ++i) mismatch = std::max(mismatch, std::fabs(from_params[i] - o.legs[s][i]));
+        worst_mismatch = std::max(worst_mismatch, mismatch);
+        if (mismatch > 1e-9) ++mismatch_ticks;
+        worst_tilt = std::max(worst_tilt, tilt(o.legs[s]));
+        // The free walk's joints with this joint alone clamped to the limit.
+        LegJoints q = free_run[k].legs[s];
+        q[j] = std::clamp(q[j], l.lower, l.upper);
+        clamped_tilt = std::max(clamped_tilt, tilt(q));
+        const double t = legPhase(o.tau, static_cast<Side>(s));
+        if (k > 300 && k < 1200 && o.state == MotionState::kWalking && t > c.Ct0 + 0.3 && t < c.Ct1 - 0.3) {
+          const test_util::Fk f = test_util::forward(o.legs[s], g.thigh, g.shank);
+          const test_util::Fk f0 = test_util::forward(prev.legs[s], g.thigh, g.shank);
+          ++swing_ticks;
+          if (f.ankle.x() < f0.ankle.x() - 1e-9) ++backward_ticks;
+        }
+      }
+      prev = o;
+    }
+    std::printf("%s cut to [%.3f, %.3f] / [%.3f, %.3f] rad (walk %.3f..%.3f): limited ticks %lu / %lu, reach %.3f / %.3f; "
+                "beyond %.1e rad, joints vs Leg Interface of leg_params %.1e rad (on %d ticks), worst sole tilt %.2e rad "
+                "(clamped joint by joint %.3f), swing ticks %d, backward %d\n",
+                names[j], cut[0].lower, cut[0].upper, cut[1].lower, cut[1].upper, lo[0], hi[0],
+                static_cast<unsigned long>(engine.positionLimitedTicks(Side::kRight)),
+                static_cast<unsigned long>(engine.positionLimitedTicks(Side::kLeft)),
+                engine.positionLimitReach(Side::kRight), engine.positionLimitReach(Side::kLeft), worst_beyond,
+                worst_mismatch, mismatch_ticks, worst_tilt, clamped_tilt, swing_ticks, backward_ticks);
+    EXPECT_GT(engine.positionLimitedTicks(Side::kRight), 100u) << names[j];
+    EXPECT_GT(engine.positionLimitedTicks(Side::kLeft), 100u) << names[j];
+    EXPECT_LT(engine.positionLimitReach(Side::kRight), 1.0) << names[j];
+    EXPECT_LE(worst_beyond, 1e-12) << names[j];
+    // The joints are the Leg Interface of leg_params but where the continuity limiter shortened the
+    // leg's step after a command change (limb-wise, so the sole stays as flat, checked above).
+    const std::uint64_t limited = engine.positionLimitedTicks(Side::kRight) + engine.positionLimitedTicks(Side::kLeft);
+    EXPECT_LT(mismatch_ticks, 0.1 * static_cast<double>(limited)) << names[j];
+    EXPECT_LT(worst_tilt, 0.02) << names[j];
+    EXPECT_GT(clamped_tilt, 0.02) << names[j] << ": the cut must matter for this test";
+    EXPECT_GT(swing_ticks, 100) << names[j];
+    EXPECT_EQ(backward_ticks, 0) << names[j];
+  }
+}
