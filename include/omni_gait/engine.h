@@ -426,7 +426,6 @@ class GaitEngine {
     legInterfaces(out.leg_params, options_.geometry, out.legs);
 
     if (!options_.pure) {
-      for (int s = 0; s < 2; ++s) keepLegWithinLimits(s, c, &out);
       // Joint limits, then the continuity guarantee: no joint faster than its bound
       // (max_speed_flat_: its physical limit, and its own steady full-speed pattern speed at the
       // time scale). Where a limb's step would exceed a bound, the whole limb's step is shortened
@@ -435,10 +434,30 @@ class GaitEngine {
       // joint being clamped alone.
       double q[kJoints];
       flatten(out, q);
-      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes.
-      for (int i = 0; i < kJoints; ++i) {
+      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes. A leg joint
+      // that this would clamp (the common case: none) makes the limits act on its leg in leg space
+      // instead (keepLegWithinLimits), after which the clamp changes nothing but where a halt pose
+      // is itself beyond the limits.
+      bool leg_beyond = false;
+      for (int i = 0; i < 2 * LegJoints::kSize; ++i) {
+        const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
+        const double in = upper_[i] < lo ? upper_[i] : lo;
+        leg_beyond |= in != q[i];
+        q[i] = in;
+      }
+      for (int i = 2 * LegJoints::kSize; i < kJoints; ++i) {
         const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
         q[i] = upper_[i] < lo ? upper_[i] : lo;
+      }
+      if (leg_beyond) {
+        for (int s = 0; s < 2; ++s) keepLegWithinLimits(s, c, &out);
+        for (int s = 0; s < 2; ++s) {
+          for (int j = 0; j < LegJoints::kSize; ++j) {
+            const int i = s * LegJoints::kSize + j;
+            const double lo = out.legs[s][j] < lower_[i] ? lower_[i] : out.legs[s][j];
+            q[i] = upper_[i] < lo ? upper_[i] : lo;
+          }
+        }
       }
       // With feedback, and after it until the joints are back within the bound without it (a
       // joint whose own pattern does not move, such as an arm without swing, would otherwise stay

@@ -607,6 +607,8 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   in.feedback = feedback_.step(dt, fresh_imu && imu.seq != 0 ? &imu.sample : nullptr, last_out_);
   const GaitOutput out = engine_->step(dt, in);
   last_out_ = out;
+  position_limited_[0].store(engine_->positionLimitedTicks(Side::kRight), std::memory_order_relaxed);
+  position_limited_[1].store(engine_->positionLimitedTicks(Side::kLeft), std::memory_order_relaxed);
 
   // This tick's messages go into the next free slot of the FIFO to the publisher thread; when
   // none is free they are filled all the same (into overflow_, discarded) and counted.
@@ -697,6 +699,19 @@ void GaitNode::publishLoop() {
     reported = lost;
     last_warning = t;
   };
+  bool limits_said[2] = {false, false};
+  // Says once per leg when the position limits first held it in leg space (the engine moves the
+  // leg from its halt pose only as far as its joints' limits allow, instead of clamping a joint).
+  auto limits = [&]() {
+    for (int s = 0; s < 2; ++s) {
+      if (limits_said[s] || position_limited_[s].load(std::memory_order_relaxed) == 0) continue;
+      ROS_WARN("gait_node: the %s leg reaches its joints' position limits (robot_description): the gait holds it "
+               "within them in leg space, moving it from the halt pose only as far as they allow (a smaller step "
+               "or a halt pose further from the limits walks the full pattern)",
+               s == 0 ? "right" : "left");
+      limits_said[s] = true;
+    }
+  };
   for (;;) {
     // The flag first: whatever the control thread pushed before it ended is published below.
     const bool stopping = publish_stop_.load(std::memory_order_acquire);
@@ -708,6 +723,7 @@ void GaitNode::publishLoop() {
       report(false);  // here too: a publisher thread that falls behind may never see outbox_ empty
     }
     report(stopping);
+    limits();
     if (stopping) return;
     outbox_wakeup_.wait(kPublishPoll);  // rung by every tick; the time-out only bounds a stop's wait
   }

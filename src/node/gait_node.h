@@ -185,6 +185,9 @@ class GaitNode {
   TickMessages overflow_;                            // control thread: filled when outbox_ is full
   Wakeup outbox_wakeup_;                             // rung by the tick after each push
   std::atomic<std::uint64_t> unpublished_{0};        // ticks not published: outbox_ was full
+  // The engine's position-limit counters per leg (right, left), for the publisher thread's one
+  // line when the URDF's position limits first act (GaitEngine::positionLimitedTicks).
+  std::atomic<std::uint64_t> position_limited_[2] = {{0}, {0}};
   std::atomic<bool> publish_stop_{false};            // set after the control thread has ended
 
   std::thread control_thread_, param_thread_, publish_thread_;

@@ -607,6 +607,14 @@ int main(int argc, char** argv) {
   }
   std::printf("heating %.1f N^2 m^2 s per m walked (%.2f m); gear shock at %zu touch-downs: mean %.0f, max %.0f N m/s\n",
               walked > 0.05 ? heat / walked : std::nan(""), walked, shock_peaks.size(), shock_mean, shock_max);
+  for (const omni_gait::Side side : {omni_gait::Side::kRight, omni_gait::Side::kLeft}) {
+    // Only when the URDF's position limits acted (the engine then held the leg in leg space).
+    if (engine.positionLimitedTicks(side) > 0)
+      std::printf("position limits: %s leg held within its joints' limits in leg space on %lu ticks (at least %.3f of "
+                  "the way from the halt pose to the pattern)\n",
+                  side == omni_gait::Side::kRight ? "right" : "left",
+                  static_cast<unsigned long>(engine.positionLimitedTicks(side)), engine.positionLimitReach(side));
+  }
   std::printf("summary: fell %s  fall_time %.2f  sim_time %.2f  final x %.3f y %.3f yaw %.3f  max_tilt %.3f rad%s%s\n",
               fell ? "yes" : "no", fall_time, t, fin.translation().x(), fin.translation().y(), yawOf(fin), max_tilt,
               fell ? "  fall_reason " : "", fall_reason.c_str());

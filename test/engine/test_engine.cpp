@@ -259,7 +259,7 @@ TEST(Engine, BadTickLengths) {
   EXPECT_NEAR(o.tau, expected, 0.01);
 }
 
-TEST(Engine, JointLimitsAreEnforcedPerJoint) {
+TEST(Engine, JointLimitsAreEnforced) {
   EngineOptions opt = paperRate();
   for (int s = 0; s < 2; ++s) {
     opt.limits.legs[s][3].upper = 0.6;      // knee
@@ -281,7 +281,11 @@ TEST(Engine, JointLimitsAreEnforcedPerJoint) {
     }
     prev = o;
   }
-  EXPECT_EQ(max_knee, 0.6);
+  // The knee's limit holds the leg in leg space (keepLegWithinLimits): up to the limit, within the
+  // bisection's 2^-16 of the way from the halt pose to the pattern, never beyond it.
+  EXPECT_LE(max_knee, 0.6);
+  EXPECT_GT(max_knee, 0.6 - 1e-3);
+  EXPECT_GT(engine.positionLimitedTicks(Side::kRight), 0u);
   EngineOptions bad;
   bad.limits.legs[0][0].lower = 1;
   bad.limits.legs[0][0].upper = 0;
