@@ -3,4 +3,4 @@
 from setuptools import setup
 from catkin_pkg.python_setup import generate_distutils_setup
 
-setup(**generate_distutils_setup(packages=['omni_gait'], package_dir={'': 'python'}))
+setup(**generate_distutils_setup(packages=['omni_gait', 'omni_gait.tune'], package_dir={'': 'python'}))

@@ -17,8 +17,6 @@ stopped trial could not have become it).
 """
 import argparse
 import csv
-import importlib.machinery
-import importlib.util
 import json
 import os
 import shutil
@@ -32,11 +30,10 @@ TUNE = os.path.join(PKG, 'scripts', 'tune_gait')
 
 
 def load_tune():
-    loader = importlib.machinery.SourceFileLoader('tune_gait_bench', TUNE)
-    spec = importlib.util.spec_from_loader('tune_gait_bench', loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    """tune_gait's functions used here, from the package omni_gait.tune."""
+    import types
+    from omni_gait.tune import spec, study
+    return types.SimpleNamespace(load_spec=spec.load_spec, open_study=study.open_study, start_values=study.start_values)
 
 
 def queue(tg, spec_path, storage, rows):

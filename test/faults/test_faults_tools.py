@@ -10,8 +10,6 @@ its own FATAL line.
     file, an empty file.
 """
 import contextlib
-import importlib.machinery
-import importlib.util
 import os
 import re
 import shutil
@@ -24,22 +22,13 @@ import unittest
 
 import yaml
 
+from omni_gait import scenario as rs
+
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
 RUNNER = os.path.join(PKG, 'scripts', 'run_scenario')
 TUNE = os.path.join(PKG, 'scripts', 'tune_gait')
 CONFIG = os.path.join(PKG, 'config', 'nimbro_op_sim.yaml')
-
-
-def load_run_scenario():
-    loader = importlib.machinery.SourceFileLoader('faults_run_scenario', RUNNER)
-    spec = importlib.util.spec_from_loader('faults_run_scenario', loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
-
-
-rs = load_run_scenario()
 
 
 def env():

@@ -10,8 +10,6 @@
                                   the early stop's rules and score bound
 """
 import csv
-import importlib.machinery
-import importlib.util
 import json
 import os
 import re
@@ -68,11 +66,13 @@ def run(spec, *extra, timeout=600.0):
 
 
 def load_tune():
-    loader = importlib.machinery.SourceFileLoader('tune_gait_under_test', TUNE)
-    spec = importlib.util.spec_from_loader('tune_gait_under_test', loader)
-    mod = importlib.util.module_from_spec(spec)
-    loader.exec_module(mod)
-    return mod
+    """tune_gait's modules (the package omni_gait.tune) as one namespace: tune.load_spec, tune.evaluate, ..."""
+    import types
+    from omni_gait.tune import output, randomize, spec, study, trial
+    ns = {}
+    for mod in (spec, randomize, trial, study, output):
+        ns.update((k, v) for k, v in vars(mod).items() if not k.startswith('__'))
+    return types.SimpleNamespace(**ns)
 
 
 def study_trials(db, name):

@@ -1,0 +1,532 @@
+"""The ROS backend of run_scenario: its own master and nodes (sim_node in lock-step, gait_node), the
+runner that drives them tick by tick and records the run (Runner), --bag.
+
+Determinism. sim_node waits each 10 ms control period for joint_targets stamped >= t. gait_node's
+output is remapped to gait_joint_targets and this runner relays it to joint_targets, so the
+simulator advances only when the runner lets it. Everything the runner does for tick k happens while
+it holds the targets of tick k - 1 (commands) or k (pushes): a command is published and then
+confirmed with a synchronous ~walk_in_place service call on a fresh connection (gait_node handles
+cmd_vel and the service on one FIFO spinner thread, and the fresh connection's handshake needs
+gait_node's poll thread to have read the earlier cmd_vel), pushes are synchronous service calls on
+sim_node, which applies them from the period it is waiting at. ~cmd_timeout is set to an hour so
+it never fires. The same scenario therefore gives the same gait ticks and the same physics: the
+report is identical from run to run except the wall-clock figures.
+
+Open loop: the ground truth goes into the report only, never to the gait.
+"""
+import math
+import os
+import re
+import shutil
+import signal
+import socket
+import subprocess
+import sys
+import tempfile
+import time
+import warnings
+
+import yaml
+
+from .report import Recorder, write_results
+from .robot import as_robot
+from .scenario import DT, PROG, tick_of, write_merged_configs
+
+
+class NodeDied(Exception):
+    """roslaunch exited: a required node (sim_node, gait_node) died; node_failure() says which."""
+
+
+ANSI = re.compile(r'\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07')
+
+
+def node_failure(log):
+    """One line from roslaunch's output `log` saying which node died and why: its FATAL line
+    (ROS_FATAL, the nodes' one line on bad start-up input) when it printed one, else its exit code."""
+    try:
+        with open(log, errors='replace') as f:
+            text = ANSI.sub('', f.read())
+    except (IOError, OSError):
+        text = ''
+    died = re.findall(r'REQUIRED process \[([\w/]+?)-\d+\] has died', text)
+    codes = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', text)
+    fatal = [m.strip() for m in re.findall(r'\[FATAL\] \[[^\]]*\]: (.*)', text)]
+    node = died[0] if died else None
+    what = '%s died' % node if node else 'roslaunch exited'
+    if codes:
+        c = int(codes[0])
+        what += ' (%s)' % ('killed by signal %d' % -c if c < 0 else 'exit status %d' % c)
+    if fatal:
+        mine = [f for f in fatal if node and f.startswith(node + ':')]
+        return '%s: %s' % (what, (mine or fatal)[0])
+    return what + ' without a FATAL line (see the logs)'
+
+
+def quiet_rospy_stderr():
+    """The runner's stderr carries its own lines only (one line on a failed run): rospy's own
+    messages (e.g. "Inbound TCP/IP connection failed" when a node dies during a handshake) go to
+    the runner's log file in ROS_LOG_DIR (the run's log folder, kept on a failure), not to stderr."""
+    import logging
+    from rosgraph.roslogging import RosStreamHandler
+    lg = logging.getLogger('rosout')
+    for h in list(lg.handlers):
+        if isinstance(h, RosStreamHandler):
+            lg.removeHandler(h)
+
+
+def free_port():
+    s = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    s.bind(('127.0.0.1', 0))
+    port = s.getsockname()[1]
+    s.close()
+    return port
+
+
+
+def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
+    robot = as_robot(robot, pkg)
+    servo_path, gait_path, sim_config = write_merged_configs(tmp, pkg, scenario, gait_config, robot)
+
+    # sim_node starts the robot in this config's halt pose on this robot (the robot layer), as
+    # walk_probe starts it.
+    sim = {'lockstep': True, 'real_time_factor': 0.0, 'lockstep_timeout': 30.0,
+           'lockstep_start_timeout': 120.0, 'control_period': DT,
+           'servo_config': servo_path, 'sim_config': sim_config, 'gait_config': gait_path}
+    if robot.description:
+        sim['robot_config'] = robot.description
+    if scenario['obstacles']:
+        sim['obstacles'] = scenario['obstacles']
+    sim_path = os.path.join(tmp, 'sim_params.yaml')
+    with open(sim_path, 'w') as f:
+        yaml.safe_dump(sim, f)
+
+    rsp_xml = ('  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">\n'
+               '    <param name="publish_frequency" value="100"/>\n  </node>\n') if rsp else ''
+    xml = """<launch>
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="%(urdf)s"/>
+  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log">
+    <rosparam command="load" file="%(sim)s"/>
+  </node>
+  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
+    <remap from="joint_targets" to="gait_joint_targets"/>
+%(desc)s    <rosparam command="load" file="%(gait)s"/>
+  </node>
+%(rsp)s</launch>
+""" % {'urdf': robot.urdf, 'sim': sim_path, 'gait': gait_path, 'rsp': rsp_xml,
+       'desc': '    <rosparam command="load" file="%s"/>\n' % robot.description if robot.description else ''}
+    path = os.path.join(tmp, 'scenario.launch')
+    with open(path, 'w') as f:
+        f.write(xml)
+    return path
+
+
+# ------------------------------------------------------------------------------------------------
+# The run
+
+# What --bag records: the gait node's joint targets (the runner relays the same messages to
+# /joint_targets, whose publisher appears only when the run starts: not recorded), the measured
+# joints, the IMU, the ground truth and fall flags, the gait node's state and odometry, the
+# commands, tf and the simulated clock.
+BAG_TOPICS = ('/gait_joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
+              '/sim_node/fallen', '/sim_node/fall_reason', '/gait_node/state', '/gait_node/odom', '/cmd_vel',
+              '/tf', '/tf_static', '/clock')
+
+
+def start_bag(path, tmp, alive):
+    """Starts `rosbag record` of BAG_TOPICS into `path` and waits (at most 30 s) until every
+    publisher of those topics has a connection to it, so that the run's first tick is in the bag
+    (the lock-step simulation has not started yet)."""
+    import xmlrpc.client
+    import rosgraph
+    before = set()
+    master = rosgraph.Master('/scenario_runner')
+    for _, nodes in master.getSystemState()[1]:
+        before.update(nodes)
+    log = os.path.join(tmp, 'rosbag.log')
+    with open(log, 'w') as out:   # the recorder keeps its own descriptor
+        p = subprocess.Popen(['rosbag', 'record', '--quiet', '-O', os.path.abspath(path)] + list(BAG_TOPICS),
+                             stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+    end = time.time() + 30.0
+    missing = ['its subscriptions']
+    while missing:
+        if p.poll() is not None:
+            raise RuntimeError('rosbag record exited at start-up (log: %s)' % log)
+        if time.time() > end or not alive():
+            p.kill()
+            raise RuntimeError('rosbag record did not connect to %s within 30 s' % ', '.join(missing))
+        time.sleep(0.05)
+        pubs, subs, _ = master.getSystemState()
+        # The recorder: the new node subscribed to the ground truth (rosbag names it /record_<pid>).
+        recorder = [n for t, nodes in subs if t == '/sim_node/ground_truth' for n in nodes if n not in before]
+        if not recorder:
+            continue
+        # Connected, not only registered: every publisher of a recorded topic lists the recorder
+        # among its connections (its bus info), so the first tick's messages reach the bag.
+        missing = []
+        for topic, nodes in pubs:
+            if topic not in BAG_TOPICS:
+                continue
+            for node in nodes:
+                if node == recorder[0]:
+                    continue
+                try:
+                    info = xmlrpc.client.ServerProxy(master.lookupNode(node)).getBusInfo('/scenario_runner')[2]
+                except Exception:  # noqa: BLE001 - not up yet
+                    info = []
+                if not any(c[1] == recorder[0] and c[4] == topic for c in info):
+                    missing.append('%s (%s)' % (topic, node))
+    return p
+
+
+def stop_bag(p, path, run_failed=False):
+    """Stops the recorder like Ctrl-C once the last tick's messages have reached it (the simulation
+    publishes nothing after the last tick; 1 s wall is far beyond the recorder's lag), then waits
+    until it has closed the bag (`path` instead of `path`.active). After a failed run: at once, and
+    no error of its own."""
+    if not run_failed:
+        time.sleep(1.0)
+    try:
+        os.killpg(p.pid, signal.SIGINT)
+        p.wait(30.0)
+    except (OSError, subprocess.TimeoutExpired):
+        pass
+    end = time.time() + 30.0   # the recorder (a child of the rosbag script) renames the bag last
+    while os.path.exists(path + '.active') and time.time() < end:
+        time.sleep(0.05)
+    try:
+        os.killpg(p.pid, signal.SIGKILL)
+    except OSError:
+        pass
+    if not run_failed and not os.path.exists(path):
+        raise RuntimeError('rosbag record did not close the bag %s' % path)
+
+
+def quat_yaw_tilt(q):
+    yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
+    r22 = 1.0 - 2.0 * (q.x * q.x + q.y * q.y)
+    return yaw, math.acos(max(-1.0, min(1.0, r22)))
+
+
+
+class Runner(Recorder):
+    """The lock-step run through ROS: publishes the commands, relays gait_node's targets, calls the
+    pushes, and records the ground truth, gait states and joints of every tick (the Recorder)."""
+
+    # ---- ROS setup
+    def wait_service(self, srv, end, alive):
+        """Until the master knows service `srv` (NodeDied as soon as `alive()` is false)."""
+        import rosgraph
+        master = rosgraph.Master('/scenario_runner')
+        while True:
+            if not alive():
+                raise NodeDied()
+            try:
+                master.lookupService(srv)
+                return
+            except Exception:  # noqa: BLE001 - not registered yet, or the master is going down
+                pass
+            if time.time() > end:
+                raise RuntimeError('service %s did not come up within the start-up time' % srv)
+            time.sleep(0.05)
+
+    def connect(self, timeout, alive=lambda: True):
+        import rospy
+        from geometry_msgs.msg import Twist
+        from nav_msgs.msg import Odometry
+        from sensor_msgs.msg import JointState
+        from std_msgs.msg import Bool
+        self.rospy, self.Twist, self.JointState = rospy, Twist, JointState
+        rospy.init_node('scenario_runner', anonymous=True, disable_signals=True)
+        quiet_rospy_stderr()
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore')
+            # queue_size None: synchronous publishing, the data is in the socket when publish()
+            # returns (the command barrier below relies on it).
+            self.cmd_pub = rospy.Publisher('/cmd_vel', Twist, queue_size=None, tcp_nodelay=True)
+        self.gt_sub = rospy.Subscriber('/sim_node/ground_truth', Odometry, self.on_gt, queue_size=None,
+                                       tcp_nodelay=True)
+        self.fallen_sub = rospy.Subscriber('/sim_node/fallen', Bool, self.on_fallen, queue_size=None)
+        from std_msgs.msg import String
+        self.reason_sub = rospy.Subscriber('/sim_node/fall_reason', String, self.on_fall_reason, queue_size=None)
+        from omni_gait.msg import GaitState
+        self.js_sub = rospy.Subscriber('/joint_states', JointState, self.on_joint_states, queue_size=None)
+        self.state_sub = rospy.Subscriber('/gait_node/state', GaitState, self.on_state, queue_size=None,
+                                          tcp_nodelay=True)
+        self.tgt_sub = rospy.Subscriber('/gait_joint_targets', JointState, self.on_targets, queue_size=None,
+                                        tcp_nodelay=True)
+        end = time.time() + timeout
+        for srv in ('/sim_node/push', '/gait_node/walk_in_place'):
+            self.wait_service(srv, end, alive)
+        from omni_gait.srv import Push
+        from std_srvs.srv import SetBool
+        self.push_srv = rospy.ServiceProxy('/sim_node/push', Push)
+        self.SetBool = SetBool
+        while time.time() < end:
+            if not alive():
+                raise NodeDied()
+            if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
+                    self.state_sub.get_num_connections() >= 1 and
+                    self.tgt_sub.get_num_connections() >= 1 and self.clock_subscribed('/gait_node')):
+                break
+            time.sleep(0.01)
+        else:
+            raise RuntimeError('the nodes did not connect within %.0f s' % timeout)
+
+    def clock_subscribed(self, node):
+        import rosgraph
+        _, subs, _ = rosgraph.Master('/scenario_runner').getSystemState()
+        for topic, nodes in subs:
+            if topic == '/clock' and node in nodes:
+                return True
+        return False
+
+    def start(self):
+        """Applies what is due before the first gait tick, then lets the simulator run."""
+        for k in sorted(self.cmd_at):
+            if k <= 1:
+                self.send_command(self.cmd_at[k])
+        for i in self.push_at.get(0, []):
+            self.do_push(i, 0)
+        self.wall0 = time.time()
+        with warnings.catch_warnings():
+            warnings.simplefilter('ignore')
+            self.relay_pub = self.rospy.Publisher('/joint_targets', self.JointState, queue_size=None,
+                                                  tcp_nodelay=True)
+
+    def send_command(self, i):
+        c = self.s['commands'][i]
+        m = self.Twist()
+        m.linear.x, m.linear.y, m.angular.z = c['vx'], c['vy'], c['wz']
+        self.cmd_pub.publish(m)
+        # Barrier: a fresh connection (non-persistent proxy) to the service of gait_node's spinner.
+        walk = self.rospy.ServiceProxy('/gait_node/walk_in_place', self.SetBool, persistent=False)
+        walk(c['walk_in_place'])
+        self.current_cmd = i
+        self.command_log.append(i)
+        if not self.quiet:
+            what = 'walk in place' if c['walk_in_place'] else 'vx %.3f m/s  vy %.3f m/s  wz %.3f rad/s' % (
+                c['vx'], c['vy'], c['wz'])
+            print('%s: t %6.2f s  segment %d: %s' % (PROG, max(1, tick_of(c['at'])) * DT, i, what), flush=True)
+
+    def do_push(self, i, k):
+        p = self.s['pushes'][i]
+        from geometry_msgs.msg import Vector3
+        r = self.push_srv(p['link'], Vector3(*p['impulse']), p['duration'])
+        self.push_results.append({'at': p['at'], 'link': p['link'], 'impulse': p['impulse'],
+                                  'duration': p['duration'], 'applied_at': round(k * DT, 6),
+                                  'success': bool(r.success), 'message': r.message})
+        if not r.success:
+            self.fail('push %d refused: %s' % (i, r.message))
+        elif not self.quiet:
+            print('%s: t %6.2f s  push %d: %s, impulse [%g, %g, %g] N s' % (
+                PROG, k * DT, i, p['link'], p['impulse'][0], p['impulse'][1], p['impulse'][2]), flush=True)
+
+    def fail(self, msg):
+        if self.error is None:
+            self.error = msg
+        self.done.set()
+
+    # ---- callbacks
+    def on_gt(self, m):
+        k = int(round(m.header.stamp.to_sec() / DT))
+        yaw, tilt = quat_yaw_tilt(m.pose.pose.orientation)
+        p = m.pose.pose.position
+        with self.lock:
+            self.gt[k] = (p.x, p.y, p.z, yaw, tilt)
+            if k >= 1 and self.fall_k is None and 1 in self.gt:
+                if tilt > self.fall_tilt or p.z < self.fall_height_ratio * self.gt[1][2]:
+                    self.fall_k = k
+                    self.fall_reason = 'tilt' if tilt > self.fall_tilt else 'height'
+
+    def on_state(self, m):
+        k = int(round(m.header.stamp.to_sec() / DT))
+        with self.lock:
+            self.states[k] = (m.tau, m.motion_state)
+
+    def _legs(self, m):
+        return {n: q for n, q in zip(m.name, m.position) if n in self.leg_joints}
+
+    def on_joint_states(self, m):
+        k = int(round(m.header.stamp.to_sec() / DT))
+        legs = self._legs(m)
+        with self.lock:
+            self.measured[k] = legs
+
+    def on_fallen(self, m):
+        with self.lock:
+            self.fallen_msgs.append(bool(m.data))
+
+    def on_fall_reason(self, m):
+        # A physics blow-up is a fall that the ground truth does not show (the simulator stands
+        # the robot up again): it falls at the last tick seen.
+        with self.lock:
+            if m.data == 'physics blow-up' and self.fall_k is None and self.gt:
+                self.fall_k = max(self.gt)
+                self.fall_reason = m.data
+
+    def on_targets(self, m):
+        if self.done.is_set():
+            return
+        k = int(round(m.header.stamp.to_sec() / DT))
+        try:
+            with self.lock:
+                fall_k = self.fall_k
+            if k >= self.K or (fall_k is not None and k >= fall_k):
+                self.done.set()
+                return
+            for i in self.push_at.get(k, []):
+                if k > 0:
+                    self.do_push(i, k)
+            if k + 1 in self.cmd_at and k + 1 > 1:
+                self.send_command(self.cmd_at[k + 1])
+            self.relayed.append(k)
+            self.targets[k] = self._legs(m)
+            self.relay_pub.publish(m)
+            self.progress(k)
+        except Exception as e:  # a service died: the run is over
+            self.fail('tick %d: %s' % (k, e))
+
+    def progress(self, k):
+        if self.quiet:
+            return
+        now = time.time()
+        if now - self.last_print < 0.5 and k + 1 < self.K:
+            return
+        self.last_print = now
+        with self.lock:
+            g = self.gt.get(k)
+        if g is None:
+            return
+        c = self.s['commands'][self.current_cmd] if self.current_cmd is not None else None
+        what = ('in place' if c['walk_in_place'] else 'cmd %.2f %.2f %.2f' % (c['vx'], c['vy'], c['wz'])) \
+            if c else 'standing'
+        wall = now - self.wall0
+        print('%s: t %6.2f / %.2f s  x %6.3f  y %6.3f  yaw %7.1f deg  tilt %4.1f deg  %s  (%.1fx real time)' % (
+            PROG, k * DT, self.s['duration'], g[0], g[1], math.degrees(g[3]), math.degrees(g[4]), what,
+            k * DT / wall if wall > 0 else 0.0), flush=True)
+
+    # ---- after the run
+    def _have(self, k):
+        return k in self.gt and k in self.states and k in self.measured
+
+    def wait_data(self, timeout):
+        """Waits until every tick's ground truth, gait state and joint states up to the end (or the
+        fall) have arrived. They arrive in order per topic, so once the ground truth up to a tick is
+        complete, whether the robot fell by then is final. Returns the last tick of the report."""
+        end = time.time() + timeout
+        while True:
+            with self.lock:
+                last = min(self.K, self.fall_k) if self.fall_k is not None else self.K
+                missing = [k for k in range(1, last + 1) if not self._have(k)]
+                if not missing and (self.fall_k is None or any(self.fallen_msgs)):
+                    return last
+            if time.time() > end:
+                break
+            time.sleep(0.01)
+        if missing:
+            raise RuntimeError('ground truth, gait state or joint states missing for %d ticks (first %.2f s)' % (
+                len(missing), missing[0] * DT))
+        return last   # fell, but sim_node's ~fallen did not say so: the report's criterion stands
+
+
+
+def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
+    """The run of scenario s through ROS (run_scenario's main without --in-process): the exit status."""
+    tmp = tempfile.mkdtemp(prefix='omni_gait_scenario_')
+    launch = None
+    r = None
+    bag = None
+    ok = False
+    log = os.path.join(tmp, 'roslaunch.log')
+    try:
+        if not args.attach:
+            port = free_port()
+            env = dict(os.environ)
+            env['ROS_MASTER_URI'] = 'http://localhost:%d' % port
+            env['ROS_LOG_DIR'] = os.path.join(tmp, 'log')
+            env.setdefault('ROS_HOSTNAME', 'localhost')
+            env.pop('ROS_NAMESPACE', None)
+            os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
+            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp)
+            with open(log, 'w') as out:
+                launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],
+                                          stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
+            if not args.quiet:
+                print('%s: %s: master on port %d, logs in %s' % (PROG, os.path.basename(args.scenario), port, tmp),
+                      flush=True)
+            import rosgraph
+            end = time.time() + 30.0
+            while not rosgraph.Master('/scenario_runner').is_online():
+                if launch.poll() is not None:
+                    raise NodeDied()
+                if time.time() > end:
+                    raise RuntimeError('roslaunch did not start a master within 30 s')
+                time.sleep(0.05)
+        t0 = time.time()
+        r = Runner(s, fall[0], fall[1], args.quiet, robot.leg_joints())
+        alive = (lambda: launch.poll() is None) if launch is not None else (lambda: True)
+        r.connect(timeout=60.0, alive=alive)
+        if args.bag:
+            bag = start_bag(args.bag, tmp, alive)
+        r.start()
+        deadline = time.time() + timeout
+        while not r.done.wait(0.1):
+            if not alive():
+                raise NodeDied()
+            if time.time() > deadline:
+                raise RuntimeError('time-out after %.0f s wall at t = %.2f s' % (
+                    timeout, (r.relayed[-1] * DT) if r.relayed else 0.0))
+        if r.error:
+            if launch is not None:   # a service call failed: because a node died?
+                try:
+                    launch.wait(3.0)
+                except subprocess.TimeoutExpired:
+                    pass
+                if not alive():
+                    raise NodeDied()
+            raise RuntimeError(r.error)
+        wall = time.time() - r.wall0
+        last = r.wait_data(10.0)
+        if bag is not None:
+            stop_bag(bag, args.bag)
+            bag = None
+        rep = r.report(last, wall)
+        rep['startup_time'] = round(r.wall0 - t0, 3)
+        rep['backend'] = 'ros'
+        write_results(rep, r, gait_config, args.trajectory, report_path, args.quiet)
+        ok = True
+        return 0
+    except NodeDied:   # the node's own FATAL line, not a time-out
+        t = (' at t = %.2f s' % (r.relayed[-1] * DT)) if r is not None and r.relayed else ' at start-up'
+        print('%s: run failed%s: %s (logs kept in %s)' % (PROG, t, node_failure(log), tmp), file=sys.stderr)
+        return 1
+    except Exception as e:  # noqa: BLE001 - one line and exit status 1
+        print('%s: run failed: %s (logs kept in %s)' % (PROG, str(e).replace('\n', ' '), tmp), file=sys.stderr)
+        return 1
+    finally:
+        if bag is not None:   # a failed run: the recorder is stopped and its bag closed all the same
+            stop_bag(bag, args.bag, run_failed=True)
+        try:
+            import rospy
+            if rospy.core.is_initialized():
+                rospy.signal_shutdown('scenario done')
+        except Exception:  # noqa: BLE001
+            pass
+        if launch is not None and launch.poll() is None:
+            # Like Ctrl-C in a terminal: SIGINT to roslaunch and every node at once (they are in the
+            # session started for roslaunch), then SIGKILL whatever is left after 15 s.
+            try:
+                os.killpg(launch.pid, signal.SIGINT)
+                launch.wait(15.0)
+            except subprocess.TimeoutExpired:
+                pass
+            except OSError:
+                pass
+            try:
+                os.killpg(launch.pid, signal.SIGKILL)
+            except OSError:
+                pass
+            launch.wait()
+        if ok and not args.keep_logs:
+            shutil.rmtree(tmp, ignore_errors=True)
