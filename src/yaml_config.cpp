@@ -6,7 +6,6 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -113,19 +112,6 @@ bool readTextFile(const std::string& path, const std::string& what, std::string*
   }
   *text = std::move(s);
   return true;
-}
-
-const std::vector<std::string>& nodeParamKeys() {
-  static const std::vector<std::string> keys{
-      "rate", "max_velocity", "cmd_timeout", "joint_names", "joint_offsets", "start_blend_time",
-      "start_blend_tolerance", "joint_states_timeout", "max_command_ratio", "max_joint_speed",
-      "realtime_priority", "odom_frame", "base_frame"};
-  return keys;
-}
-
-bool isNodeParamKey(const std::string& key) {
-  const std::vector<std::string>& keys = nodeParamKeys();
-  return std::find(keys.begin(), keys.end(), key) != keys.end();
 }
 
 bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {

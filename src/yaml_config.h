@@ -7,6 +7,7 @@
 
 #include "omni_gait/config.h"
 #include "omni_gait/feedback_config.h"
+#include "node/node_param_table.h"  // nodeParamKeys(): the gait node's keys, which loadConfigYaml skips
 
 namespace omni_gait {
 
@@ -16,14 +17,6 @@ namespace omni_gait {
 /// UTF-8: false with one line in `*error` naming the file and the problem. Files above 64 MB are
 /// refused too (a device such as /dev/zero never ends).
 bool readTextFile(const std::string& path, const std::string& what, std::string* text, std::string* error);
-
-/// The gait node's own parameters (beside the engine's gait and arm parameters and `feedback`):
-/// the one list of them. A gait configuration file may hold them (loadConfigYaml accepts and
-/// skips them); gait_node reads every one (a test checks that it knows each, node_params.cpp).
-const std::vector<std::string>& nodeParamKeys();
-
-/// True for a key of nodeParamKeys().
-bool isNodeParamKey(const std::string& key);
 
 /// Loads `path`: a YAML map of C1-C27, Ct0, Ct1, nominal_period and arm_* keys to numbers, on top
 /// of the values already in `*gait` and `*arms`. Unknown keys, non-numeric values, a malformed or

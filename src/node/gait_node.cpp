@@ -411,9 +411,7 @@ void GaitNode::pollParams() {
 
   ROS_INFO("gait_node: parameters updated: %s", describeChanges(params_, candidate).c_str());
   params_.gait = candidate.gait;
-  params_.node.max_velocity = candidate.node.max_velocity;
-  params_.node.cmd_timeout = candidate.node.cmd_timeout;
-  params_.node.max_command_ratio = candidate.node.max_command_ratio;
+  takeLiveSettings(candidate.node, &params_.node);  // max_velocity/*, cmd_timeout, max_command_ratio
   params_.feedback = candidate.feedback;
   ValidFeedbackConfig valid_feedback;
   ValidFeedbackConfig::make(params_.feedback, &valid_feedback, nullptr);  // readParams validated it

@@ -2,7 +2,10 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <sstream>
+
+#include "param_range_text.h"
 
 namespace omni_gait {
 namespace node {
@@ -103,6 +106,82 @@ bool readFeedback(XmlRpc::XmlRpcValue& v, FeedbackConfig* f, std::string* error,
   return true;
 }
 
+/// Reads the value of node parameter `p` (named `name`, a key without "<joint>") into `*s`: a
+/// number, a whole number (clamped to one beyond its range, which validation then names) or a
+/// frame id (a string; validation checks it).
+bool readNodeValue(const NodeParam& p, const std::string& name, XmlRpc::XmlRpcValue& v, NodeSettings* s,
+                   std::string* error) {
+  const NodeValue at = p.at(*s);
+  if (at.frame) return readString(v, name, at.frame, error);
+  double x = 0.0;
+  if (!readNumber(v, name, &x, error)) return false;
+  if (at.integer) {
+    if (x != std::floor(x)) {
+      *error = "invalid parameter ~" + name + ": " + num(x) + " is not an integer";
+      return false;
+    }
+    *at.integer = static_cast<int>(std::fmax(p.range.lo - 1.0, std::fmin(x, p.range.hi + 1.0)));
+  } else {
+    *at.number = x;
+  }
+  return true;
+}
+
+/// Reads the node's top-level key `key` (one of nodeParamKeys()) into `*s`: a value, a namespace
+/// of fixed members (max_velocity/x, y, phi) or one of per-joint values (joint_names/<joint>).
+/// Members that are no parameter go to `*unknown` as "key/member".
+bool readNodeKey(const std::string& key, XmlRpc::XmlRpcValue& v, NodeSettings* s, std::string* error,
+                 std::vector<std::string>* unknown) {
+  std::vector<const NodeParam*> under;
+  for (const NodeParam& p : nodeParams())
+    if (p.key() == key) under.push_back(&p);
+  if (under.size() == 1 && key == under[0]->name) return readNodeValue(*under[0], key, v, s, error);
+  const bool per_joint = under.size() == 1 && under[0]->perJoint();
+  if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    std::string what;
+    if (per_joint) {
+      what = std::string("of <joint>: <") + (under[0]->at(*s).names ? "URDF name" : under[0]->unit) + ">";
+    } else {
+      what = "with ";
+      for (std::size_t i = 0; i < under.size(); ++i)
+        what += (i ? ", " : "") + std::string(under[i]->name).substr(key.size() + 1);
+    }
+    *error = "invalid parameter ~" + key + ": " + typeName(v.getType()) + ", it must be a namespace " + what;
+    return false;
+  }
+  for (auto m = v.begin(); m != v.end(); ++m) {
+    const std::string name = key + "/" + m->first;
+    if (!per_joint) {
+      const NodeParam* p = findNodeParam(name);
+      if (!p) {
+        if (unknown) unknown->push_back(name);
+        continue;
+      }
+      if (!readNodeValue(*p, name, m->second, s, error)) return false;
+      continue;
+    }
+    const NodeValue at = under[0]->at(*s);
+    if (at.names) {
+      std::string urdf_name;
+      if (!readString(m->second, name, &urdf_name, error)) return false;
+      (*at.names)[m->first] = urdf_name;
+      continue;
+    }
+    double o = 0.0;
+    if (!readNumber(m->second, name, &o, error)) return false;
+    if (!isCanonicalJoint(m->first)) {
+      *error = "invalid parameter ~" + name + ": not a joint of the gait";
+      return false;
+    }
+    if (!std::isfinite(o) || !detail::inRange(o, under[0]->range)) {
+      *error = outOfRangeMessage(*under[0], name, o);
+      return false;
+    }
+    (*at.offsets)[m->first] = o;
+  }
+  return true;
+}
+
 /// Splits "a/b/c" at its slashes.
 std::vector<std::string> splitPath(const std::string& name) {
   std::vector<std::string> parts;
@@ -138,60 +217,48 @@ bool sameFeedback(const FeedbackConfig& a, const FeedbackConfig& b) {
 bool sameLiveSettings(const ParamSet& a, const ParamSet& b) {
   for (const ParamInfo& p : gaitParams())
     if (!(a.gait.*(p.member) == b.gait.*(p.member))) return false;
-  return a.node.max_velocity == b.node.max_velocity && a.node.cmd_timeout == b.node.cmd_timeout &&
-         a.node.max_command_ratio == b.node.max_command_ratio && sameFeedback(a.feedback, b.feedback);
+  for (const NodeParam& p : nodeParams())
+    if (p.live && !p.sameIn(a.node, b.node)) return false;
+  return sameFeedback(a.feedback, b.feedback);
 }
 
 std::string changedStartupSetting(const ParamSet& a, const ParamSet& b) {
-  if (a.node.rate != b.node.rate) return "rate";
-  if (a.node.odom_frame != b.node.odom_frame) return "odom_frame";
-  if (a.node.base_frame != b.node.base_frame) return "base_frame";
-  if (a.node.realtime_priority != b.node.realtime_priority) return "realtime_priority";
-  if (a.node.joint_names != b.node.joint_names) return "joint_names";
-  if (a.node.joint_offsets != b.node.joint_offsets) return "joint_offsets";
-  if (a.node.start_blend_time != b.node.start_blend_time) return "start_blend_time";
-  if (a.node.start_blend_tolerance != b.node.start_blend_tolerance) return "start_blend_tolerance";
-  if (a.node.joint_states_timeout != b.node.joint_states_timeout) return "joint_states_timeout";
-  if (a.node.max_joint_speed != b.node.max_joint_speed) return "max_joint_speed";
+  for (const NodeParam& p : nodeParams())
+    if (!p.live && !p.sameIn(a.node, b.node)) return p.perJoint() ? p.key() : p.name;
   for (const ArmParamInfo& p : armParams())
     if (!(a.arms.*(p.member) == b.arms.*(p.member))) return p.name;
   return "";
 }
 
-std::string validateNodeSettings(const NodeSettings& s) {
-  if (!std::isfinite(s.rate) || !(s.rate >= 1.0 && s.rate <= 1000.0))
-    return "invalid parameter ~rate: " + num(s.rate) + " Hz is out of range, allowed [1, 1000] Hz";
-  const char* axes[3] = {"x", "y", "phi"};
-  const char* units[3] = {"m/s", "m/s", "rad/s"};
-  for (int i = 0; i < 3; ++i) {
-    const double v = s.max_velocity[i];
-    if (!std::isfinite(v) || !(v > 0.0 && v <= 100.0))
-      return std::string("invalid parameter ~max_velocity/") + axes[i] + ": " + num(v) + " " +
-             units[i] + " is out of range, allowed (0, 100] " + units[i];
+void takeLiveSettings(const NodeSettings& from, NodeSettings* to) {
+  for (const NodeParam& p : nodeParams()) {
+    if (!p.live) continue;
+    const NodeValue src = p.in(from), dst = p.at(*to);
+    if (src.number) *dst.number = *src.number;
+    else if (src.integer) *dst.integer = *src.integer;
+    else if (src.frame) *dst.frame = *src.frame;
+    else if (src.names) *dst.names = *src.names;
+    else *dst.offsets = *src.offsets;
   }
-  if (!std::isfinite(s.cmd_timeout) || !(s.cmd_timeout > 0.0 && s.cmd_timeout <= 3600.0))
-    return "invalid parameter ~cmd_timeout: " + num(s.cmd_timeout) +
-           " s is out of range, allowed (0, 3600] s";
-  if (!std::isfinite(s.max_command_ratio) || !(s.max_command_ratio >= 1.0))
-    return "invalid parameter ~max_command_ratio: " + num(s.max_command_ratio) +
-           " is out of range, allowed [1, inf)";
-  if (!validFrame(s.odom_frame)) return "invalid parameter ~odom_frame: '" + s.odom_frame + "' is no frame id";
-  if (!validFrame(s.base_frame)) return "invalid parameter ~base_frame: '" + s.base_frame + "' is no frame id";
-  if (!std::isfinite(s.start_blend_time) || !(s.start_blend_time >= 0.0 && s.start_blend_time <= 60.0))
-    return "invalid parameter ~start_blend_time: " + num(s.start_blend_time) +
-           " s is out of range, allowed [0, 60] s (0 = no blend)";
-  if (!std::isfinite(s.start_blend_tolerance) || !(s.start_blend_tolerance >= 0.0 && s.start_blend_tolerance <= M_PI))
-    return "invalid parameter ~start_blend_tolerance: " + num(s.start_blend_tolerance) +
-           " rad is out of range, allowed [0, pi] rad";
-  if (!std::isfinite(s.joint_states_timeout) || !(s.joint_states_timeout >= 0.0 && s.joint_states_timeout <= 60.0))
-    return "invalid parameter ~joint_states_timeout: " + num(s.joint_states_timeout) +
-           " s is out of range, allowed [0, 60] s";
-  if (!(s.max_joint_speed > 0.0 && s.max_joint_speed <= 1000.0))
-    return "invalid parameter ~max_joint_speed: " + num(s.max_joint_speed) +
-           " rad/s is out of range, allowed (0, 1000] rad/s";
-  if (s.realtime_priority < 0 || s.realtime_priority > 99)
-    return "invalid parameter ~realtime_priority: " + std::to_string(s.realtime_priority) +
-           " is out of range, allowed [0, 99] (0 = off)";
+}
+
+std::string outOfRangeMessage(const NodeParam& p, const std::string& name, double value) {
+  const std::string unit = p.unit[0] && std::strcmp(p.unit, "1") != 0 ? std::string(" ") + p.unit : "";
+  return "invalid parameter ~" + name + ": " + num(value) + unit + " is out of range, allowed " +
+         formatBounds(p.range) + unit + (p.range_note[0] ? std::string(" (") + p.range_note + ")" : "");
+}
+
+std::string validateNodeSettings(const NodeSettings& s) {
+  for (const NodeParam& p : nodeParams()) {
+    if (p.perJoint()) continue;  // joint_offsets/<joint>: checked as read
+    const NodeValue v = p.in(s);
+    if (v.frame) {
+      if (!validFrame(*v.frame)) return std::string("invalid parameter ~") + p.name + ": '" + *v.frame + "' is no frame id";
+      continue;
+    }
+    const double x = p.numberIn(s);
+    if (!std::isfinite(x) || !detail::inRange(x, p.range)) return outOfRangeMessage(p, p.name, x);
+  }
   return "";
 }
 
@@ -227,83 +294,10 @@ static bool readParamsImpl(XmlRpc::XmlRpcValue ns, ParamSet* inout, std::string*
       if (!readNumber(v, key, &(p.gait.*(gp->member)), error)) return false;
     } else if (const ArmParamInfo* ap = findArmParam(key)) {
       if (!readNumber(v, key, &(p.arms.*(ap->member)), error)) return false;
-    } else if (key == "rate") {
-      if (!readNumber(v, key, &p.node.rate, error)) return false;
-    } else if (key == "cmd_timeout") {
-      if (!readNumber(v, key, &p.node.cmd_timeout, error)) return false;
-    } else if (key == "max_command_ratio") {
-      if (!readNumber(v, key, &p.node.max_command_ratio, error)) return false;
-    } else if (key == "start_blend_time") {
-      if (!readNumber(v, key, &p.node.start_blend_time, error)) return false;
-    } else if (key == "start_blend_tolerance") {
-      if (!readNumber(v, key, &p.node.start_blend_tolerance, error)) return false;
-    } else if (key == "joint_states_timeout") {
-      if (!readNumber(v, key, &p.node.joint_states_timeout, error)) return false;
-    } else if (key == "max_joint_speed") {
-      if (!readNumber(v, key, &p.node.max_joint_speed, error)) return false;
-    } else if (key == "realtime_priority") {
-      double prio = 0.0;
-      if (!readNumber(v, key, &prio, error)) return false;
-      if (prio != std::floor(prio)) {
-        *error = "invalid parameter ~realtime_priority: " + num(prio) + " is not an integer";
-        return false;
-      }
-      p.node.realtime_priority = static_cast<int>(std::fmax(-1.0, std::fmin(prio, 100.0)));
+    } else if (isNodeParamKey(key)) {
+      if (!readNodeKey(key, v, &p.node, error, unknown)) return false;
     } else if (key == "feedback") {
       if (!readFeedback(v, &p.feedback, error, unknown)) return false;
-    } else if (key == "odom_frame") {
-      if (!readString(v, key, &p.node.odom_frame, error)) return false;
-    } else if (key == "base_frame") {
-      if (!readString(v, key, &p.node.base_frame, error)) return false;
-    } else if (key == "max_velocity") {
-      if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-        *error = "invalid parameter ~max_velocity: " + typeName(v.getType()) +
-                 ", it must be a namespace with x, y, phi";
-        return false;
-      }
-      const char* axes[3] = {"x", "y", "phi"};
-      for (auto m = v.begin(); m != v.end(); ++m) {
-        int axis = -1;
-        for (int i = 0; i < 3; ++i)
-          if (m->first == axes[i]) axis = i;
-        if (axis < 0) {
-          if (unknown) unknown->push_back("max_velocity/" + m->first);
-          continue;
-        }
-        if (!readNumber(m->second, "max_velocity/" + m->first, &p.node.max_velocity[axis], error))
-          return false;
-      }
-    } else if (key == "joint_names") {
-      if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-        *error = "invalid parameter ~joint_names: " + typeName(v.getType()) +
-                 ", it must be a namespace of <joint>: <URDF name>";
-        return false;
-      }
-      for (auto m = v.begin(); m != v.end(); ++m) {
-        std::string name;
-        if (!readString(m->second, "joint_names/" + m->first, &name, error)) return false;
-        p.node.joint_names[m->first] = name;
-      }
-    } else if (key == "joint_offsets") {
-      if (v.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
-        *error = "invalid parameter ~joint_offsets: " + typeName(v.getType()) +
-                 ", it must be a namespace of <joint>: <rad>";
-        return false;
-      }
-      for (auto m = v.begin(); m != v.end(); ++m) {
-        double o = 0.0;
-        if (!readNumber(m->second, "joint_offsets/" + m->first, &o, error)) return false;
-        if (!isCanonicalJoint(m->first)) {
-          *error = "invalid parameter ~joint_offsets/" + m->first + ": not a joint of the gait";
-          return false;
-        }
-        if (!std::isfinite(o) || std::fabs(o) > 2.0 * M_PI) {
-          *error = "invalid parameter ~joint_offsets/" + m->first + ": " + num(o) + " rad is out of range, "
-                   "allowed [-2 pi, 2 pi]";
-          return false;
-        }
-        p.node.joint_offsets[m->first] = o;
-      }
     } else if (unknown) {
       unknown->push_back(key);
     }
@@ -338,9 +332,9 @@ static bool readParamsImpl(XmlRpc::XmlRpcValue ns, ParamSet* inout, std::string*
 std::vector<std::string> publishedParamNames() {
   std::vector<std::string> names;
   for (const ParamInfo& p : gaitParams()) names.push_back(p.name);
-  for (const char* n : {"max_velocity/x", "max_velocity/y", "max_velocity/phi", "cmd_timeout",
-                        "max_command_ratio", "rate", "feedback/enabled"})
-    names.push_back(n);
+  for (const NodeParam& p : nodeParams())
+    if (p.live) names.push_back(p.name);  // numbers, each
+  for (const char* n : {"rate", "feedback/enabled"}) names.push_back(n);
   for (const FeedbackParam& p : feedbackParams()) names.push_back("feedback/" + p.name());
   return names;
 }
@@ -349,12 +343,7 @@ bool publishedParamIsBool(const std::string& name) { return name == "feedback/en
 
 double publishedParamValue(const ParamSet& p, const std::string& name) {
   if (const ParamInfo* gp = findGaitParam(name)) return p.gait.*(gp->member);
-  if (name == "max_velocity/x") return p.node.max_velocity.x();
-  if (name == "max_velocity/y") return p.node.max_velocity.y();
-  if (name == "max_velocity/phi") return p.node.max_velocity.z();
-  if (name == "cmd_timeout") return p.node.cmd_timeout;
-  if (name == "max_command_ratio") return p.node.max_command_ratio;
-  if (name == "rate") return p.node.rate;
+  if (const NodeParam* np = findNodeParam(name)) return np->numberIn(p.node);
   if (name == "feedback/enabled") return p.feedback.enabled ? 1.0 : 0.0;
   if (name.compare(0, 9, "feedback/") == 0)
     if (const FeedbackParam* fp = findFeedbackParam(name.substr(9))) return fp->of(p.feedback);
@@ -408,10 +397,8 @@ std::string describeChanges(const ParamSet& from, const ParamSet& to) {
     s << (s.tellp() > 0 ? ", " : "") << name << " " << num(a) << " -> " << num(b);
   };
   for (const ParamInfo& p : gaitParams()) add(p.name, from.gait.*(p.member), to.gait.*(p.member));
-  const char* axes[3] = {"max_velocity/x", "max_velocity/y", "max_velocity/phi"};
-  for (int i = 0; i < 3; ++i) add(axes[i], from.node.max_velocity[i], to.node.max_velocity[i]);
-  add("cmd_timeout", from.node.cmd_timeout, to.node.cmd_timeout);
-  add("max_command_ratio", from.node.max_command_ratio, to.node.max_command_ratio);
+  for (const NodeParam& p : nodeParams())
+    if (p.live) add(p.name, p.numberIn(from.node), p.numberIn(to.node));
   if (from.feedback.enabled != to.feedback.enabled)
     s << (s.tellp() > 0 ? ", " : "") << "feedback/enabled " << (from.feedback.enabled ? "true" : "false") << " -> "
       << (to.feedback.enabled ? "true" : "false");

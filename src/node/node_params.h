@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "node/node_param_table.h"
 #include "robot/robot_model.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback_config.h"
@@ -21,34 +22,6 @@ using robot::canonicalLegJoint;
 using robot::canonicalArmJoint;
 using robot::isCanonicalJoint;
 
-/// The node's own parameters (not the engine's).
-struct NodeSettings {
-  double rate = 100.0;  ///< control rate ~rate [Hz]
-  /// ~max_velocity/x, y, phi: the SI speeds that map to gait velocity 1 [m/s, m/s, rad/s]
-  Eigen::Vector3d max_velocity = robot::defaultMaxVelocity();
-  double cmd_timeout = 0.5;  ///< ~cmd_timeout: no valid cmd_vel for this long stops the gait [s]
-  /// ~max_command_ratio: a cmd_vel component beyond this many times its max_velocity is absurd
-  /// and rejected [1]
-  double max_command_ratio = 100.0;
-  std::string odom_frame = "odom";       ///< ~odom_frame
-  std::string base_frame = "base_link";  ///< ~base_frame
-  int realtime_priority = 0;             ///< ~realtime_priority: SCHED_FIFO priority, 0 = off
-  /// ~start_blend_time: at start, the targets blend from the measured joints (joint_states) to
-  /// the halt pose over at least this long [s] (longer when a joint's speed limit asks for it)
-  double start_blend_time = 1.0;
-  /// ~start_blend_tolerance: no blend when every measured joint is this close to the halt pose
-  /// already (a standing robot's servos deflect under load by a little) [rad]
-  double start_blend_tolerance = 0.05;
-  /// ~joint_states_timeout: at start, how long to wait for a complete joint_states message once
-  /// a publisher is connected; without one the node starts from the halt pose, as before [s]
-  double joint_states_timeout = 2.0;
-  /// ~max_joint_speed: no joint target moves faster than this nor than its URDF limit; a faster
-  /// pattern is played slower (EngineOptions::max_joint_speed) [rad/s]
-  double max_joint_speed = 10.0;
-  robot::JointNameMap joint_names;       ///< ~joint_names/<canonical>: <URDF name>
-  robot::JointOffsets joint_offsets;     ///< ~joint_offsets/<canonical>: URDF angle of the gait's zero [rad]
-};
-
 /// Everything the private namespace configures.
 struct ParamSet {
   GaitConfig gait{};
@@ -59,12 +32,13 @@ struct ParamSet {
 };
 
 /// The settings that may change while the node runs (rosparam set): gait parameters C1-C27,
-/// Ct0, Ct1, nominal_period, max_velocity, cmd_timeout, max_command_ratio, and the balance
-/// feedback's ~feedback/enabled and ~feedback/<name> (feedbackParams()).
+/// Ct0, Ct1, nominal_period, Cs0-Cs2, the node's `live` ones (nodeParams(): max_velocity/*,
+/// cmd_timeout, max_command_ratio), and the balance feedback's ~feedback/enabled and
+/// ~feedback/<name> (feedbackParams()).
 bool sameLiveSettings(const ParamSet& a, const ParamSet& b);
-/// Startup-only settings (rate, frames, joint names and offsets, arm_*, realtime_priority,
-/// start_blend_time, start_blend_tolerance, joint_states_timeout, max_joint_speed) that differ; the
-/// first differing name, or "" when none.
+/// Startup-only settings (the node's not `live` ones in nodeParams()' order: rate, frames, ...,
+/// realtime_priority, joint_names, joint_offsets; then arm_*) that differ; the first differing
+/// name ("joint_names" for any joint's), or "" when none.
 std::string changedStartupSetting(const ParamSet& a, const ParamSet& b);
 
 /// Reads `ns` (a struct; anything else counts as empty) on top of `*inout`. Keys absent keep
@@ -104,8 +78,17 @@ std::vector<std::string> heldBackChanges(XmlRpc::XmlRpcValue ns, const ParamSet&
 std::string refusalMessage(const std::string& error, const std::string& bad_param,
                            const std::vector<std::string>& held);
 
-/// Validates the node settings; "" when valid, else one line naming the parameter and range.
+/// Validates the node settings against nodeParams(), in its order (the per-joint offsets are
+/// checked as they are read); "" when valid, else one line naming the parameter and range, e.g.
+/// "invalid parameter ~rate: 0 Hz is out of range, allowed [1, 1000] Hz".
 std::string validateNodeSettings(const NodeSettings& s);
+
+/// The error line of a number `value` of node parameter `p` (named `name`, e.g.
+/// "joint_offsets/right_knee") outside its range.
+std::string outOfRangeMessage(const NodeParam& p, const std::string& name, double value);
+
+/// Copies the live node settings (nodeParams()' `live` entries) of `from` into `*to`.
+void takeLiveSettings(const NodeSettings& from, NodeSettings* to);
 
 /// Lines "C8 0.3 -> 0.32" for each live setting that differs between `from` and `to`.
 std::string describeChanges(const ParamSet& from, const ParamSet& to);
