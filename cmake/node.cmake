@@ -26,8 +26,8 @@ endif()
 if(CATKIN_ENABLE_TESTING)
   if(EXISTS ${PROJECT_SOURCE_DIR}/test/node/test_node_units.cpp)
     # test_handoff.cpp counts heap allocations: the engine tests' operator new (alloc_counter.cpp).
-    catkin_add_gtest(test_node_units test/node/test_node_units.cpp test/node/test_odometry.cpp
-      test/node/test_handoff.cpp test/engine/alloc_counter.cpp)
+    catkin_add_gtest(test_node_units test/node/test_node_units.cpp test/node/test_node_param_table.cpp
+      test/node/test_odometry.cpp test/node/test_handoff.cpp test/engine/alloc_counter.cpp)
     target_link_libraries(test_node_units omni_gait_node_lib)
     target_compile_definitions(test_node_units PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()

@@ -14,7 +14,10 @@
 #include <string>
 #include <vector>
 
+#include "node/node_param_table.h"
 #include "omni_gait/engine.h"
+#include "omni_gait/feedback_config.h"
+#include "param_range_text.h"
 #include "yaml_config.h"
 
 namespace {
@@ -37,7 +40,8 @@ constexpr const char* kUsage =
     "                       (name,lo,hi,lo_open,hi_open,default,unit; relations between parameters\n"
     "                       are checked when a config is loaded) and exit\n"
     "  --param-table        print every gait and arm parameter (name, denotation, default, unit,\n"
-    "                       range, live slew rate, meaning) as the README's Markdown table and exit\n"
+    "                       range, live slew rate, meaning), then gait_node's own and the balance\n"
+    "                       feedback's, as the README's Markdown tables and exit\n"
     "Without --pure the engine starts from the halt pose at tick 0 and walks (start blending).\n";
 
 /// The fixed validated range of every gait parameter (config_validation.h), for tools such as
@@ -50,24 +54,6 @@ void printParamRanges() {
     std::printf("%s,%.17g,%.17g,%d,%d,%.17g,%s\n", p.name, r.lo, r.hi, r.lo_open ? 1 : 0, r.hi_open ? 1 : 0,
                 defaults.*(p.member), p.unit);
   }
-}
-
-/// A bound as the README writes it: multiples of pi/2 as "pi/2", "pi", "2 pi", others %g.
-std::string formatBound(double v) {
-  const double k = v / (M_PI / 2);
-  char buf[32];
-  if (v != 0.0 && std::fabs(k - std::round(k)) < 1e-12) {
-    const long n = std::lround(k);
-    const char* sign = n < 0 ? "-" : "";
-    const long m = std::labs(n);
-    if (m == 1) std::snprintf(buf, sizeof buf, "%spi/2", sign);
-    else if (m % 2 == 1) std::snprintf(buf, sizeof buf, "%s%ld pi/2", sign, m);
-    else if (m == 2) std::snprintf(buf, sizeof buf, "%spi", sign);
-    else std::snprintf(buf, sizeof buf, "%s%ld pi", sign, m / 2);
-  } else {
-    std::snprintf(buf, sizeof buf, "%g", v);
-  }
-  return buf;
 }
 
 /// `text` with Markdown table cell separators escapes ("|" -> "\\|").
@@ -83,16 +69,87 @@ std::string cell(const char* text) {
 /// One row of the parameter table (Markdown) from a parameter table entry.
 template <typename Config>
 void printParamRow(const omni_gait::ParamEntry<Config>& p, const Config& defaults) {
-  const omni_gait::ParamRange& r = p.range;
   char slew[32] = "-";
   if (p.slew_rate > 0.0) std::snprintf(slew, sizeof slew, "%g", p.slew_rate);
-  std::printf("| `%s` | %s | %g | %s | %s%s, %s%s | %s | %s |\n", p.name, p.denotation, defaults.*(p.member),
-              p.unit, r.lo_open ? "(" : "[", formatBound(r.lo).c_str(), formatBound(r.hi).c_str(),
-              r.hi_open ? ")" : "]", slew, cell(p.meaning).c_str());
+  std::printf("| `%s` | %s | %g | %s | %s | %s | %s |\n", p.name, p.denotation, defaults.*(p.member), p.unit,
+              omni_gait::formatBounds(p.range).c_str(), slew, cell(p.meaning).c_str());
 }
 
-/// The README's parameter table (Markdown), generated from the engine's parameter table
-/// (config.h: gaitParams(), armParams()); a test keeps the README equal to it.
+/// gait_node's own parameters (Markdown), from node_param_table.h's nodeParams().
+void printNodeParamTable() {
+  using omni_gait::node::NodeParam;
+  using omni_gait::node::NodeValue;
+  std::printf("gait_node's own parameters (`src/node/node_param_table.h`: `nodeParams()`; the default is the "
+              "`NodeSettings` member's initializer; `<joint>`: each canonical joint name, e.g. `right_knee`):\n\n");
+  std::printf("| name | type | default | unit | range | live or at start | meaning |\n");
+  std::printf("|---|---|---|---|---|---|---|\n");
+  const omni_gait::node::NodeSettings defaults;
+  for (const NodeParam& p : omni_gait::node::nodeParams()) {
+    const NodeValue v = p.in(defaults);
+    char value[64];
+    if (v.number) std::snprintf(value, sizeof value, "%g", *v.number);
+    else if (v.integer) std::snprintf(value, sizeof value, "%d", *v.integer);
+    else if (v.frame) std::snprintf(value, sizeof value, "`%s`", v.frame->c_str());
+    else if (v.names) std::snprintf(value, sizeof value, "the joint's name");
+    else std::snprintf(value, sizeof value, "0");
+    std::string range = "-";
+    if (!v.frame && !v.names) {
+      range = omni_gait::formatBounds(p.range);
+      if (p.range_note[0]) range += std::string(" (") + p.range_note + ")";
+    }
+    std::printf("| `%s` | %s | %s | %s | %s | %s | %s |\n", p.name, p.type(), value, p.unit[0] ? p.unit : "-",
+                range.c_str(), p.live ? "live" : "at start", cell(p.meaning).c_str());
+  }
+}
+
+/// One row of the feedback's table: `name` (under feedback/), from entry `p`.
+void printFeedbackRow(const std::string& name, const omni_gait::FeedbackParam& p, const char* note) {
+  const omni_gait::FeedbackConfig defaults;
+  std::printf("| `feedback/%s` | %g | %s | %s | %g | %s%s |\n", name.c_str(), p.of(defaults), p.unit,
+              omni_gait::formatBounds(p.range).c_str(), p.slew_rate, cell(p.description).c_str(), note);
+}
+
+/// The balance feedback's parameters (Markdown), from feedback_config.h's feedbackParams(): the
+/// global ones, then each gain once as feedback/<action>/<gain> and again for each action whose
+/// unit, range, slew rate or default differs from the first action's (step_timing's).
+void printFeedbackParamTable() {
+  using omni_gait::FeedbackParam;
+  std::string actions;
+  for (int c = 0; c < omni_gait::kNumCorrections; ++c)
+    actions += std::string(c ? ", " : "") + "`" + omni_gait::kCorrectionNames[c] + "`";
+  std::printf("The balance feedback's parameters (`include/omni_gait/feedback_config.h`: `feedbackParams()`; "
+              "the default is the `FeedbackConfig` member's initializer; all live, under `~feedback/` and YAML's "
+              "`feedback:`; `<action>`: %s):\n\n", actions.c_str());
+  std::printf("| name | default | unit | range | live slew [unit/s] | meaning |\n");
+  std::printf("|---|---|---|---|---|---|\n");
+  const omni_gait::FeedbackConfig defaults;
+  std::printf("| `feedback/enabled` | %s | - | true, false | - | false: no corrections (they fade out within one "
+              "step) |\n", defaults.enabled ? "true" : "false");
+  const auto& table = omni_gait::feedbackParams();
+  for (const FeedbackParam& p : table)
+    if (p.correction < 0) printFeedbackRow(p.key, p, "");
+  auto same = [&](const FeedbackParam& a, const FeedbackParam& b) {
+    return std::string(a.unit) == b.unit && a.range.lo == b.range.lo && a.range.hi == b.range.hi &&
+           a.range.lo_open == b.range.lo_open && a.range.hi_open == b.range.hi_open && a.slew_rate == b.slew_rate &&
+           std::string(a.description) == b.description && a.of(defaults) == b.of(defaults);
+  };
+  for (const FeedbackParam& first : table) {
+    if (first.correction != 0) continue;
+    std::vector<const FeedbackParam*> other;
+    for (const FeedbackParam& p : table)
+      if (p.correction > 0 && p.gain == first.gain && !same(p, first)) other.push_back(&p);
+    std::string note;
+    for (std::size_t i = 0; i < other.size(); ++i)
+      note += std::string(i ? ", " : " (") + omni_gait::kCorrectionNames[other[i]->correction];
+    if (!other.empty()) note += ": below)";
+    printFeedbackRow(std::string("<action>/") + first.key, first, note.c_str());
+    for (const FeedbackParam* p : other) printFeedbackRow(p->name(), *p, "");
+  }
+}
+
+/// The README's parameter tables (Markdown): the engine's (config.h: gaitParams(), armParams()),
+/// gait_node's own (node_param_table.h) and the balance feedback's (feedback_config.h); a test
+/// keeps the README equal to them.
 void printParamTable() {
   std::printf("| name | Table I denotation | default | unit | range | live slew [unit/s] | meaning |\n");
   std::printf("|---|---|---|---|---|---|---|\n");
@@ -100,6 +157,10 @@ void printParamTable() {
   for (const omni_gait::ParamInfo& p : omni_gait::gaitParams()) printParamRow(p, gait);
   const omni_gait::ArmConfig arms;
   for (const omni_gait::ArmParamInfo& p : omni_gait::armParams()) printParamRow(p, arms);
+  std::printf("\n");
+  printNodeParamTable();
+  std::printf("\n");
+  printFeedbackParamTable();
 }
 
 [[noreturn]] void fail(const std::string& msg) {

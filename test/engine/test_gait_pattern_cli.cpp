@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "node/node_param_table.h"
+#include "omni_gait/feedback_config.h"
 #include "reference_gait.h"
 
 namespace {
@@ -104,9 +106,10 @@ TEST(GaitPatternCli, DefaultModeStartsFromTheHaltPose) {
   EXPECT_NEAR(std::stod(rows[1][5]), 0.02, 0.01);
 }
 
-TEST(GaitPatternCli, ReadmeParameterTableIsTheEnginesTable) {
-  // The README's table between its markers is exactly `gait_pattern --param-table` (generated
-  // from config.h's parameter table): regenerate it when a parameter changes.
+TEST(GaitPatternCli, ReadmeParameterTablesAreTheGeneratedOnes) {
+  // The README's tables between its markers are exactly `gait_pattern --param-table`, generated
+  // from the engine's parameter table (config.h), gait_node's (src/node/node_param_table.h) and
+  // the balance feedback's (feedback_config.h): regenerate them when a parameter changes.
   std::ifstream f(OMNI_GAIT_SOURCE_DIR "/README.md");
   ASSERT_TRUE(f.good());
   const std::string readme((std::istreambuf_iterator<char>(f)), {});
@@ -120,6 +123,36 @@ TEST(GaitPatternCli, ReadmeParameterTableIsTheEnginesTable) {
   EXPECT_EQ(readme.substr(a + begin.size(), b - a - begin.size()), r.out)
       << "README.md's parameter table differs from gait_pattern --param-table";
   EXPECT_NE(r.out.find("| `C8` | Constant Step Height | 0.3 | 1 | [0, 1] |"), std::string::npos) << r.out;
+  // The engine's table first, then gait_node's and the feedback's, each after a blank line.
+  const std::size_t node = r.out.find("\n\ngait_node's own parameters"), feedback = r.out.find("\n\nThe balance feedback's");
+  ASSERT_NE(node, std::string::npos) << r.out;
+  ASSERT_NE(feedback, std::string::npos) << r.out;
+  EXPECT_LT(r.out.find("| `arm_swing` |"), node);
+  EXPECT_LT(node, feedback);
+  for (const char* row : {"| `rate` | number | 100 | Hz | [1, 1000] | at start |",
+                          "| `max_velocity/phi` | number | 0.8 | rad/s | (0, 100] | live |",
+                          "| `realtime_priority` | integer | 0 | 1 | [0, 99] (0 = off) | at start |",
+                          "| `joint_offsets/<joint>` | number | 0 | rad | [-2 pi, 2 pi] | at start |",
+                          "| `feedback/enabled` | false |", "| `feedback/imu_timeout` | 0.05 | s | (0, 1] | 0.1 |",
+                          "| `feedback/<action>/kp` | 0 | rad/rad | [-20, 20] | 2 |",
+                          "| `feedback/step_timing/kp` | 0 | 1/rad | [-20, 20] | 2 |"}) {
+    const std::size_t at = r.out.find(row);
+    ASSERT_NE(at, std::string::npos) << row;
+    EXPECT_GT(at, node) << row;
+  }
+  // Every entry of gait_node's table is one row of its section, every global one of the feedback's.
+  auto rows = [&](const std::string& name, std::size_t from, std::size_t to) {
+    int n = 0;
+    for (std::size_t at = r.out.find("| `" + name + "` |", from); at < to; at = r.out.find("| `" + name + "` |", at + 1))
+      ++n;
+    return n;
+  };
+  for (const omni_gait::node::NodeParam& p : omni_gait::node::nodeParams())
+    EXPECT_EQ(rows(p.name, node, feedback), 1) << p.name;
+  for (const omni_gait::FeedbackParam& p : omni_gait::feedbackParams()) {
+    const std::string name = p.correction < 0 ? p.name() : std::string("<action>/") + p.key;
+    EXPECT_EQ(rows("feedback/" + name, feedback, std::string::npos), 1) << name;
+  }
 }
 
 TEST(GaitPatternCli, BadInputGivesOneLineExit2AndNoCsv) {

@@ -1,6 +1,7 @@
 // Unit tests of the gait node's loaders and buffer (no ROS master needed): URDF joints, limits
 // and geometry; bad URDFs; rosparam parsing and validation; cmd_vel screening; RealtimeBuffer.
-// The same binary holds test_odometry.cpp (Odometry) and test_handoff.cpp (SpscQueue, Wakeup).
+// The same binary holds test_node_param_table.cpp (NodeParamTable), test_odometry.cpp (Odometry)
+// and test_handoff.cpp (SpscQueue, Wakeup).
 #include <gtest/gtest.h>
 
 #include <algorithm>
