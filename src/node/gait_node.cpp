@@ -136,15 +136,10 @@ bool GaitNode::init(std::string* error) {
   else if (n_defaulted > 0)
     ROS_INFO("gait_node: not set under %s, the defaults are used (and published): %s", pnh_.getNamespace().c_str(),
              defaulted.c_str());
-  const char* axes[3] = {"max_velocity/x", "max_velocity/y", "max_velocity/phi"};
-  for (int i = 0; i < 3; ++i)
-    if (!pnh_.hasParam(axes[i])) pnh_.setParam(axes[i], params_.node.max_velocity[i]);
-  if (!pnh_.hasParam("rate")) pnh_.setParam("rate", params_.node.rate);
-  if (!pnh_.hasParam("cmd_timeout")) pnh_.setParam("cmd_timeout", params_.node.cmd_timeout);
-  if (!pnh_.hasParam("max_command_ratio")) pnh_.setParam("max_command_ratio", params_.node.max_command_ratio);
-  // The balance feedback's parameters too (off and all gains 0 unless set).
+  // The other published parameters too: the node's live ones and ~rate (node_param_table.h), the
+  // balance feedback's (off and all gains 0 unless set).
   for (const std::string& name : missingParams(ns))
-    if (name.compare(0, 9, "feedback/") == 0) {
+    if (!findGaitParam(name)) {
       if (publishedParamIsBool(name)) pnh_.setParam(name, publishedParamValue(params_, name) != 0.0);
       else pnh_.setParam(name, publishedParamValue(params_, name));
     }

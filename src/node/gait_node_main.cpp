@@ -12,16 +12,12 @@
 //             knee, ankle_pitch, ankle_roll; optional arm joints shoulder_pitch, shoulder_roll, elbow
 //             (the canonical names; other names and zero offsets: ~joint_names, ~joint_offsets, as in
 //             a robot.yaml loaded under ~, e.g. urdf/kidsize.yaml)
-// Parameters  ~C1 ... ~C27, ~Ct0, ~Ct1, ~nominal_period    live (5 Hz poll, slewed by the engine)
-//             ~max_velocity/{x,y,phi} (0.3 m/s, 0.1 m/s, 0.8 rad/s: gait velocity 1), live
-//             ~cmd_timeout (0.5 s of ROS time), ~max_command_ratio (100: beyond 100 x max_velocity
-//             a command is absurd), live
-//             ~rate (100 Hz), ~arm_halt_pitch, ~arm_halt_roll, ~arm_halt_extension, ~arm_swing,
-//             ~joint_names/<joint>: <URDF name>, ~odom_frame (odom), ~base_frame (base_link),
-//             ~realtime_priority (0 = off; else SCHED_FIFO for the control thread),
-//             ~start_blend_time (1 s; 0 = off), ~start_blend_tolerance (0.05 rad: closer, no blend),
-//             ~joint_states_timeout (2 s of waiting for joint_states once a publisher is connected),
-//             at start only
+// Parameters  ~C1 ... ~C27, ~Ct0, ~Ct1, ~nominal_period, ~Cs0 ... ~Cs2   live (5 Hz poll, slewed
+//             by the engine); ~arm_halt_pitch, ~arm_halt_roll, ~arm_halt_extension, ~arm_swing at
+//             start (config.h); ~feedback/... live (feedback_config.h); the node's own (~rate,
+//             ~max_velocity/{x,y,phi}, ~cmd_timeout, ..., ~joint_names/<joint>, ~joint_offsets/<joint>)
+//             with their defaults, ranges and whether live: nodeParams() in node/node_param_table.h
+//             (the README's generated parameter tables show all of them)
 // Said once each (outside the tick): joint_targets without a subscriber any more, /clock or
 // joint_states silent for 1 s, a live parameter deleted (re-published with the value in force);
 // at most once a second: ticks not published because the publisher thread fell behind.
