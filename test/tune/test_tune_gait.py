@@ -399,6 +399,23 @@ class Spec(unittest.TestCase):
     def test_warm_start_from_itself(self):
         self.bad(lambda s, t: s.update(storage='x.db', warm_start={'study': 'bad', 'storage': 'x.db'}), 'warm_start')
 
+    def test_searched_max_velocity_starts_from_the_robot_without_one_in_the_start_config(self):
+        """A max_velocity axis searched while the start config has none starts at the robot's own
+        (its description's, else gait_node's defaults); was: an AttributeError traceback."""
+        import argparse
+        tune = load_tune()
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_maxv_')
+        with open(START) as f:
+            cfg = yaml.safe_load(f)
+        cfg.pop('max_velocity', None)
+        start = write(os.path.join(tmp, 'start.yaml'), cfg)
+        d = dict(GOOD, start_config=start, parameters={'max_velocity/x': {'low': 0.1, 'high': 0.5}})
+        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
+                                  robot=None, servo_config=None, early_stop=None)
+        spec = tune.load_spec(write(os.path.join(tmp, 'spec.yaml'), d), none)
+        self.assertEqual(tune.start_values(spec), {'max_velocity/x': spec['base_robot'].max_velocity()['x']})
+        self.assertGreater(spec['base_robot'].max_velocity()['x'], 0.1)
+
     def test_bad_early_stop(self):
         self.bad(lambda s, t: s.update(early_stop='yes'), 'early_stop')
 

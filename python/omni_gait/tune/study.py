@@ -25,7 +25,6 @@ import os
 import signal
 import time
 
-from .. import scenario
 from .spec import MAXV_KEYS
 from .trial import TrialFailed, evaluate, fallen_in
 
@@ -92,7 +91,10 @@ def start_values(spec):
     v = {}
     for name, b in spec['parameters'].items():
         if name in MAXV_KEYS:
-            x = (spec['start'].get('max_velocity') or {}).get(name.split('/')[1], scenario.NODE_MAX_VELOCITY[name.split('/')[1]])
+            axis = name.split('/')[1]   # the start config's, else the robot's (its description, else gait_node's)
+            x = (spec['start'].get('max_velocity') or {}).get(axis)
+            if x is None:
+                x = spec['base_robot'].max_velocity()[axis]
         else:
             x = spec['start'].get(name, spec['ranges'][name][4])
         v[name] = min(max(float(x), b['low']), b['high'])
