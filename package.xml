@@ -25,6 +25,7 @@
   <depend>yaml-cpp</depend>
   <depend>liburdfdom-dev</depend>
   <depend>libode-dev</depend>
+  <depend>assimp</depend>  <!-- Debian's libassimp-dev: the simulator's mesh-only collisions (mesh_bounds.h) -->
 
   <build_depend>message_generation</build_depend>
   <build_depend>benchmark</build_depend>

@@ -4,7 +4,7 @@
 find_package(pybind11 CONFIG QUIET)
 if(pybind11_FOUND AND TARGET omni_gait_sim)
   # The static libraries go into a shared module: position-independent code (the same arithmetic).
-  set_property(TARGET omni_gait_sim omni_gait_robot PROPERTY POSITION_INDEPENDENT_CODE ON)
+  set_property(TARGET omni_gait_sim omni_gait_robot omni_gait_mesh PROPERTY POSITION_INDEPENDENT_CODE ON)
   # A plain MODULE library on pybind11::module (what pybind11_add_module does, in terms catkin_lint
   # can follow): the extension's name, hidden symbols.
   add_library(omni_gait_python MODULE src/python/omni_gait_module.cpp)

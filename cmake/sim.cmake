@@ -1,5 +1,11 @@
 # The simulator issue: URDF + ODE simulator core (no ROS), sim_node, tests and benchmark.
 pkg_check_modules(ODE REQUIRED ode)  # here, so that only a build with the simulator needs ODE
+# assimp (Debian's libassimp-dev, its CMake config: assimp::assimp) reads a mesh-only collision's
+# bounding box; only the simulator and check_robot (tools.cmake) use it, through this library.
+find_package(assimp REQUIRED)
+add_library(omni_gait_mesh STATIC src/sim/mesh_bounds.cpp)
+target_include_directories(omni_gait_mesh PUBLIC src/sim ${EIGEN3_INCLUDE_DIR})
+target_link_libraries(omni_gait_mesh PRIVATE assimp::assimp)
 add_library(omni_gait_sim STATIC
   src/sim/sim_config.cpp
   src/sim/urdf_world.cpp
@@ -10,7 +16,7 @@ target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${
   ${URDFDOM_INCLUDE_DIRS})
 # The robot layer (omni_gait_robot) gives the simulator the joints' roles, the leg chains and the
 # start pose (sim_robot.h).
-target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot ${ODE_LINK_LIBRARIES} ${URDFDOM_LINK_LIBRARIES} yaml-cpp)
+target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot omni_gait_mesh ${ODE_LINK_LIBRARIES} ${URDFDOM_LINK_LIBRARIES} yaml-cpp)
 
 add_executable(sim_node src/sim/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
@@ -32,7 +38,8 @@ if(CATKIN_ENABLE_TESTING)
     test/sim/test_standing.cpp
     test/sim/test_realtime.cpp
     test/sim/test_fidelity.cpp
-    test/sim/test_any_robot.cpp)
+    test/sim/test_any_robot.cpp
+    test/sim/test_mesh.cpp)
   target_link_libraries(test_sim omni_gait_sim omni_gait_engine omni_gait_yaml omni_gait_robot gtest_main)
   target_compile_definitions(test_sim PRIVATE OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -13,7 +13,7 @@ pkgs=(g++ cmake make pkg-config ros-core-dev libroscpp-dev catkin python3-rostes
   rosbash python3-roslaunch python3-rostopic python3-rosparam python3-rosnode python3-rosservice
   libstd-msgs-dev libgeometry-msgs-dev libsensor-msgs-dev libnav-msgs-dev libstd-srvs-dev
   libros-rosgraph-msgs-dev libtf2-ros-dev libtf2-msgs-dev ros-message-generation ros-message-runtime
-  libode-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev libgtest-dev
+  libode-dev libassimp-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev libgtest-dev
   libbenchmark-dev ros-robot-state-publisher python3-yaml python3-matplotlib python3-numpy
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-std-srvs python3-rosgraph-msgs
   python3-optuna python3-sqlalchemy python3-sklearn python3-psycopg2 pybind11-dev python3-dev python3-rosbag)

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "omni_gait/engine.h"
+#include "mesh_bounds.h"
 #include "robot/robot_model.h"
 #include "simulator.h"
 #include "yaml_config.h"
@@ -204,7 +205,8 @@ class PySimulator {
     std::map<std::string, double> pose = start;
     for (const auto& kv : sim_cfg.start_positions) pose[kv.first] = kv.second;
     sim_cfg.start_positions = pose;
-    sim_ = omni_gait_sim::Simulator::create(xml, omni_gait_sim::jointRoles(model), sim_cfg, servo_cfg, &err);
+    sim_ = omni_gait_sim::Simulator::create(xml, omni_gait_sim::jointRoles(model), sim_cfg, servo_cfg, &err,
+                                            omni_gait_sim::fileFolder(urdf));
     if (!sim_) fail(err);
     for (int j = 0; j < sim_->numJoints(); ++j) names_.push_back(sim_->jointName(j));
   }

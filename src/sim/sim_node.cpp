@@ -471,6 +471,7 @@ int main(int argc, char** argv) {
     ROS_FATAL("sim_node: invalid robot_description or configuration: %s", error.c_str());
     return 1;
   }
+  for (const std::string& n : s->model().notes) ROS_WARN("sim_node: %s", n.c_str());  // mesh-only collisions
   SimNode node(nh, pnh, std::move(s));
   node.run();
   return 0;

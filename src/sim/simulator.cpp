@@ -44,10 +44,11 @@ Eigen::Isometry3d bodyPose(dBodyID b) {
 }  // namespace
 
 std::unique_ptr<Simulator> Simulator::create(const std::string& urdf_xml, const JointRoles& roles,
-                                             const SimConfig& sim, const ServoConfig& servos, std::string* error) {
+                                             const SimConfig& sim, const ServoConfig& servos, std::string* error,
+                                             const std::string& urdf_dir) {
   initOde();
   std::unique_ptr<Simulator> s(new Simulator());
-  if (!RobotModel::fromUrdf(urdf_xml, &s->model_, error)) return nullptr;
+  if (!RobotModel::fromUrdf(urdf_xml, &s->model_, error, urdf_dir)) return nullptr;
   const SimConfig& c = sim;
   auto bad = [](double v, double lo, double hi) { return !(std::isfinite(v) && v >= lo && v <= hi); };
   const char* what = nullptr;

@@ -58,14 +58,18 @@ class Simulator {
   /// Builds the world; nullptr with a one-line `*error` on a bad URDF or configuration. `roles`
   /// (sim_robot.h, from the robot layer) give the servos their settings by role, the stiff preset
   /// its leg joints and the self-collision its two leg chains; sim.start_positions is the start
-  /// pose (by URDF joint name; others 0).
+  /// pose (by URDF joint name; others 0). `urdf_dir`: the URDF file's folder, for mesh file names
+  /// relative to it ("" when not known; RobotModel::fromUrdf()); model().notes says what became
+  /// of mesh-only collisions.
   static std::unique_ptr<Simulator> create(const std::string& urdf_xml, const JointRoles& roles, const SimConfig& sim,
-                                           const ServoConfig& servos, std::string* error);
+                                           const ServoConfig& servos, std::string* error,
+                                           const std::string& urdf_dir = "");
   /// The same with the roles of the default robot description (canonical joint names,
   /// defaultJointRoles()): none when the robot layer cannot read the URDF.
   static std::unique_ptr<Simulator> create(const std::string& urdf_xml, const SimConfig& sim,
-                                           const ServoConfig& servos, std::string* error) {
-    return create(urdf_xml, defaultJointRoles(urdf_xml), sim, servos, error);
+                                           const ServoConfig& servos, std::string* error,
+                                           const std::string& urdf_dir = "") {
+    return create(urdf_xml, defaultJointRoles(urdf_xml), sim, servos, error, urdf_dir);
   }
   ~Simulator();
   Simulator(const Simulator&) = delete;

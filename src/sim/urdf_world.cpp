@@ -1,5 +1,7 @@
 #include "urdf_world.h"
 
+#include "mesh_bounds.h"
+
 #include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
@@ -56,7 +58,7 @@ double RobotModel::totalMass() const {
   return m;
 }
 
-bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* error) {
+bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* error, const std::string& urdf_dir) {
   if (xml.find("<robot") == std::string::npos) {
     *error = "robot_description is not a URDF (no <robot> element)";
     return false;
@@ -128,23 +130,19 @@ bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* 
           link.in_body = m.links[parent].in_body * link.origin;
         }
         // Meshes: a link's boxes, spheres and cylinders are used and its meshes ignored; a link
-        // that collides only as a mesh is an error (ODE's trimesh collisions are not used here).
-        bool primitive = false, mesh = false;
+        // that collides only as meshes collides as their bounding boxes (ODE's trimesh collisions
+        // are not used here).
+        bool primitive = false;
         for (const auto& c : l->collision_array) {
           if (!c || !c->geometry) continue;
           const int t = c->geometry->type;
-          (t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER ? primitive : mesh) = true;
-        }
-        if (mesh && !primitive) {
-          err = "link " + l->name + " collides only as a mesh: add a <collision> with a <box size=\"x y z\"/> "
-                "(or a sphere or cylinder) around it to that link in the URDF (the simulator takes box, sphere "
-                "and cylinder collisions)";
-          return;
+          primitive |= t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER;
         }
         for (const auto& c : l->collision_array) {
-          Shape s;
+          if (!c || !c->geometry) continue;
           const auto& g = c->geometry;
-          if (!g) continue;
+          Shape s;
+          s.pose = link.in_body * toIso(c->origin);
           if (g->type == urdf::Geometry::BOX) {
             const auto& bx = static_cast<const urdf::Box&>(*g);
             s.type = Shape::kBox;
@@ -156,10 +154,27 @@ bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* 
             const auto& cy = static_cast<const urdf::Cylinder&>(*g);
             s.type = Shape::kCylinder;
             s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
-          } else {
+          } else if (primitive) {
             continue;  // a mesh beside the link's primitives
+          } else {
+            std::string name = "(not a mesh)", why = "urdfdom gives no mesh for it";
+            MeshBox box;
+            bool ok = false;
+            if (g->type == urdf::Geometry::MESH) {
+              const auto& me = static_cast<const urdf::Mesh&>(*g);
+              name = me.filename;
+              ok = meshBounds(me.filename, Eigen::Vector3d(me.scale.x, me.scale.y, me.scale.z), urdf_dir, &box, &why);
+            }
+            if (!ok) {
+              err = "link " + l->name + " collides only as a mesh, and its mesh " + name + " cannot be read: " + why +
+                    "; " + kMeshOnlyAdvice;
+              return;
+            }
+            s.type = Shape::kBox;
+            s.dims = box.size();
+            s.pose.translate(box.centre());  // the box's centre in the collision's frame
+            m.notes.push_back("link " + l->name + ": " + meshBoxText(name, box));
           }
-          s.pose = link.in_body * toIso(c->origin);
           m.bodies[link.body].shapes.push_back(s);
         }
         m.links.push_back(link);

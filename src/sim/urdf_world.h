@@ -58,11 +58,18 @@ struct RobotModel {
   std::vector<Link> links;
   std::vector<Joint> joints;
   std::vector<Body> bodies;  ///< bodies[0] holds the root link
+  /// What the reading changed, one line each, for the programs to say once: "link X: mesh Y
+  /// collides as its bounding box A x B x C m" per mesh of a link that collides only as meshes.
+  std::vector<std::string> notes;
 
   /// Parses `xml`; false with a one-line `*error` when the URDF is invalid or unsupported
-  /// (prismatic/floating/planar joints, a link that collides only as a mesh, a movable link
-  /// without mass). Mesh collisions beside a link's boxes, spheres and cylinders are ignored.
-  static bool fromUrdf(const std::string& xml, RobotModel* out, std::string* error);
+  /// (prismatic/floating/planar joints, a movable link without mass, a link that collides only as
+  /// meshes of which one cannot be read). Mesh collisions beside a link's boxes, spheres and
+  /// cylinders are ignored; a link that collides only as meshes collides as their bounding boxes
+  /// (mesh_bounds.h: read with assimp; relative file names from `urdf_dir`, the URDF file's
+  /// folder, "" when not known), each posed by its collision's origin, with a line in `notes`.
+  static bool fromUrdf(const std::string& xml, RobotModel* out, std::string* error,
+                       const std::string& urdf_dir = "");
 
   int linkIndex(const std::string& name) const;
   int jointIndex(const std::string& name) const;

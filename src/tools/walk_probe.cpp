@@ -78,6 +78,7 @@
 #include "robot/robot_model.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback.h"
+#include "mesh_bounds.h"
 #include "sim_config.h"
 #include "share_dir.h"
 #include "simulator.h"
@@ -377,8 +378,10 @@ int main(int argc, char** argv) {
     for (const auto& kv : sim_cfg.start_positions) start[kv.first] = kv.second;
     sim_cfg.start_positions = start;
   }
-  auto sim = omni_gait_sim::Simulator::create(urdf_xml, omni_gait_sim::jointRoles(robot), sim_cfg, servo_cfg, &err);
+  auto sim = omni_gait_sim::Simulator::create(urdf_xml, omni_gait_sim::jointRoles(robot), sim_cfg, servo_cfg, &err,
+                                              omni_gait_sim::fileFolder(urdf_path));
   if (!sim) fail(err);
+  for (const std::string& n : sim->model().notes) std::printf("note: %s\n", n.c_str());  // mesh-only collisions
   if (check) {  // --check: the pushes as the simulator would take them, then nothing runs
     for (const PushSpec& p : pushes)
       if (!sim->push(p.link, p.impulse, p.duration, &err)) fail("--push: " + err);

@@ -218,7 +218,10 @@ TEST(AnyRobot, MeshOnlyCollisionIsOneLineNamingTheLink) {
   RobotModel m;
   std::string error;
   EXPECT_FALSE(RobotModel::fromUrdf(only, &m, &error));
-  EXPECT_NE(error.find("link LShank collides only as a mesh: add a <collision> with a <box"), std::string::npos) << error;
+  // The package does not exist: what went wrong, then what to add (test_mesh.cpp: meshes it reads).
+  EXPECT_EQ(error.rfind("link LShank collides only as a mesh, and its mesh package://x/shank.stl cannot be read: no "
+                        "package 'x'", 0), 0u) << error;
+  EXPECT_NE(error.find("; add a <collision> with a <box size=\"x y z\"/>"), std::string::npos) << error;
   EXPECT_EQ(error.find('\n'), std::string::npos);
   // A mesh beside the cylinder: the cylinder is used, the mesh ignored.
   std::string beside = urdf;
