@@ -8,9 +8,10 @@ set_target_properties(walk_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DE
 install(TARGETS walk_probe RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 
 # check_robot: what the robot layer and the engine make of a URDF and its robot.yaml, with one line
-# per problem saying what to write (src/tools/check_robot.cpp).
+# per problem saying what to write (src/tools/check_robot.cpp); and, as the simulator, a mesh-only
+# collision's bounding box (omni_gait_mesh, sim.cmake).
 add_executable(check_robot src/tools/check_robot.cpp)
-target_link_libraries(check_robot omni_gait_robot omni_gait_yaml)
+target_link_libraries(check_robot omni_gait_robot omni_gait_yaml omni_gait_mesh)  # mesh_bounds.h
 set_target_properties(check_robot PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})
 install(TARGETS check_robot RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 if(CATKIN_ENABLE_TESTING)

@@ -19,8 +19,9 @@
 //    wrong name map, zero offsets that leave the legs bent or the soles tilted (the joint_offsets
 //    that make the zero pose straight with flat soles, solved by forward kinematics), legs of
 //    different lengths, a halt pose outside the URDF's limits, a pattern faster than a URDF
-//    velocity limit (only with --gait), a link that collides only as a mesh, a foot without a
-//    collision shape.
+//    velocity limit (only with --gait), a link that collides only as a mesh the simulator cannot
+//    read (one it reads: a note with the bounding box it collides as, mesh_bounds.h), a foot
+//    without a collision shape.
 //
 // The sole of a foot (the ankle roll joint's child link) is the bottom face of its collision box:
 // the box axis nearest the trunk's z; without a box, the foot link's own frame.
@@ -43,6 +44,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh_bounds.h"
 #include "omni_gait/engine.h"
 #include "robot/robot_model.h"
 #include "yaml_config.h"
@@ -539,11 +541,23 @@ int main(int argc, char** argv) {
     else ++kinds[c.link].first;
   }
   for (const auto& kv : kinds) {
-    if (kv.second.first == 0)
-      problems.push_back("link '" + kv.first + "' collides only as a mesh: the simulator takes box, sphere and cylinder "
-                         "collisions; add a <collision> with a <box size=\"x y z\"/> around it to that link in the URDF");
-    else if (kv.second.second > 0)
+    if (kv.second.first == 0) {
+      // As the simulator takes it (mesh_bounds.h): each mesh as its bounding box, or one problem.
+      for (const rb::CollisionShape& c : shapes) {
+        if (c.link != kv.first) continue;
+        omni_gait_sim::MeshBox box;
+        std::string why;
+        if (omni_gait_sim::meshBounds(c.mesh, c.size, omni_gait_sim::fileFolder(urdf_path), &box, &why)) {
+          say("note: link '" + kv.first + "': " + omni_gait_sim::meshBoxText(c.mesh, box));
+        } else {
+          problems.push_back("link '" + kv.first + "' collides only as a mesh, and its mesh " + c.mesh +
+                             " cannot be read: " + why + "; " + omni_gait_sim::kMeshOnlyAdvice);
+          break;
+        }
+      }
+    } else if (kv.second.second > 0) {
       say("note: link '" + kv.first + "': its mesh collisions are ignored, its boxes, spheres and cylinders used");
+    }
   }
   for (int s = 0; s < 2; ++s) {
     const std::string foot = halt_joints.at(model.legs[s][5].name).child;

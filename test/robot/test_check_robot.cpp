@@ -186,6 +186,25 @@ TEST(CheckRobot, MeshOnlyCollisionNamesTheLinkAndTheBox) {
   EXPECT_NE(r.problems[0].find("<box size="), std::string::npos) << r.problems[0];
 }
 
+TEST(CheckRobot, ReadableMeshOnlyCollisionIsANoteWithItsBox) {
+  // The left shank's collision cylinder becomes an ASCII STL beside the URDF (a relative name), as
+  // the simulator takes it: its bounding box, 0.036 x 0.036 x 0.06 m with scale (1, 1, 0.5).
+  const std::string pose = "<collision><origin xyz=\"0 -0.05 -0.0125\" rpy=\"1.57079633 0 -3.14159265\"/>";
+  const std::string urdf = replaced(readFile(src("urdf/kidsize.urdf")),
+                                    pose + "<geometry><cylinder radius=\"0.018\" length=\"0.06\"/></geometry>",
+                                    pose + "<geometry><mesh filename=\"shank.stl\" scale=\"1 1 0.5\"/></geometry>");
+  const std::string path = tempFile("mesh.urdf", urdf);
+  std::ofstream(path.substr(0, path.rfind('/')) + "/shank.stl")
+      << "solid s\nfacet normal 0 0 1\n outer loop\n  vertex -0.018 -0.018 -0.06\n  vertex 0.018 -0.018 -0.06\n"
+         "  vertex 0.018 0.018 0.06\n endloop\nendfacet\nendsolid s\n";
+  const CliRun r = check(path + " " + src("urdf/kidsize.yaml"));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_TRUE(r.problems.empty()) << r.out;
+  EXPECT_NE(r.out.find("note: link 'LShank': mesh shank.stl collides as its bounding box 0.036 x 0.036 x 0.060 m\n"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(CheckRobot, LegsOfDifferentLengthsAreOneProblem) {
   // The right ankle 1 cm lower: the right shank 0.23 m.
   const std::string urdf = readFile(src("urdf/omni_gait.urdf"));
