@@ -1,7 +1,8 @@
 // Mesh-only collisions (mesh_bounds.h, RobotModel::fromUrdf): a link that collides only as meshes
 // collides as their bounding boxes (STL, OBJ, Collada with a node transform; relative, file:// and
-// package:// names; scale; the collision's origin), an unreadable mesh is one line naming the link,
-// the file and the reason, a mesh beside a box is ignored, and the project's robots load as before.
+// package:// names; scale; the collision's origin), an unreadable mesh (missing, garbage, flat,
+// empty, an unknown package, a relative name without a folder) is one line naming the link, the
+// file and the reason, a mesh beside a box is ignored, and the project's robots load as before.
 #include <stdlib.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -190,6 +191,10 @@ TEST(MeshCollision, UnreadableMeshIsOneLineNamingTheLinkTheFileAndTheReason) {
   EXPECT_EQ(e.rfind(head + "meshes/flat.stl cannot be read: the bounding box of " + d.dir +
                         "/meshes/flat.stl is degenerate (0.2 x 0.1 x 0 m with its scale)", 0),
             0u)
+      << e;
+  d.write("meshes/empty.obj", "# no vertices\no empty\n");
+  e = footError(meshCollision("meshes/empty.obj"), d.dir);
+  EXPECT_EQ(e.rfind(head + "meshes/empty.obj cannot be read: " + d.dir + "/meshes/empty.obj has no vertices;", 0), 0u)
       << e;
   e = footError(meshCollision("package://no_such_package_here/foot.stl"), d.dir);
   EXPECT_NE(e.find("package://no_such_package_here/foot.stl cannot be read: no package 'no_such_package_here'"),
