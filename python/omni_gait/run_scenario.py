@@ -3,6 +3,7 @@
     rosrun omni_gait run_scenario FILE.yaml [--report PATH] [--config GAIT.yaml] [--urdf ROBOT.urdf]
                                             [--robot ROBOT.yaml] [--servo-config SERVO.yaml] [--quiet]
                                             [--keep-logs] [--attach] [--rsp] [--in-process] [--no-check] [--bag FILE]
+                                            [--feedback FEEDBACK.yaml]
 
 Starts its own ROS master on a free port (parallel runs do not collide), sim_node (lock-step, as
 fast as possible, the scenario's obstacles and servo overrides), gait_node (config/nimbro_op_sim.yaml
@@ -65,6 +66,9 @@ def main(argv):
     ap.add_argument('--timeout', type=float, default=None, help='wall-clock limit [s] (default 120 + 4 x duration)')
     ap.add_argument('--bag', help='also record the run into this rosbag (ROS backend): ' + ', '.join(BAG_TOPICS) +
                     ', stamped in simulated time, for RViz (rosbag play --clock) or rqt_bag-style plotting')
+    ap.add_argument('--feedback', help='balance feedback parameters: a file with a feedback: map '
+                    '(config/feedback_sagittal.yaml), closed loop in both backends as gait_node with them '
+                    '(default: the gait config\'s own feedback map, if any; none: open loop)')
     ap.add_argument('--no-check', action='store_true',
                     help='skip the checks of the gait config and the simulator configuration before the start '
                     '(gait_pattern, walk_probe --check); the nodes check them again at start-up')
@@ -92,6 +96,15 @@ def main(argv):
                     raise ScenarioError('--duration: %g s ends before the first command' % args.duration)
         if args.attach and args.in_process:
             raise ScenarioError('--attach and --in-process exclude each other')
+        if args.feedback:
+            if args.attach:
+                raise ScenarioError('--feedback: not possible with --attach (the nodes are already running)')
+            if not os.path.lexists(args.feedback):
+                raise ScenarioError('--feedback: no such file %s' % args.feedback)
+            fb = read_yaml(args.feedback, '--feedback %s' % args.feedback)
+            if not isinstance(fb, dict) or not isinstance(fb.get('feedback'), dict):
+                raise ScenarioError('--feedback: %s has no feedback: map (see config/feedback.yaml)' % args.feedback)
+            s['feedback'] = fb['feedback']   # over the gait config's own, in both backends
         if args.bag and args.in_process:
             raise ScenarioError('--bag records the ROS topics: not with --in-process')
         robot.info()   # the robot layer's reading of the robot (check_robot): refused now, not in a node

@@ -247,6 +247,8 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
             gait.setdefault('max_velocity', {}).update(v)
         else:
             gait[k] = v
+    if scenario.get('feedback') is not None:   # run_scenario --feedback
+        gait['feedback'] = scenario['feedback']
     gait['cmd_timeout'] = CMD_TIMEOUT
     gait_path = os.path.join(tmp, 'gait.yaml')
     with open(gait_path, 'w') as f:
@@ -312,6 +314,9 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot, trace, json_path)
             '--rate', str(1.0 / DT), '--trace', trace, '--json', json_path]
     if robot.description:
         args += ['--robot', robot.description]
+    fb = gait.get('feedback')
+    if isinstance(fb, dict) and fb.get('enabled') == 1:   # true (or 1): closed loop, as gait_node with this config
+        args += ['--feedback', gait_path]
     segs = []
     if bounds and bounds[0] > 0:
         segs.append('stop,%.6f' % (bounds[0] * DT))

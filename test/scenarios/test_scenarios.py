@@ -283,6 +283,49 @@ class Backends(unittest.TestCase):
                                                        'r_ankle_roll_joint'))
             self.assertGreater(r['tracking']['samples'], 0)
 
+    def test_feedback_closes_the_loop_in_both_backends(self):
+        """--feedback FILE (a feedback: map with enabled: true): gait_node gets it with the gait config
+        and walk_probe --feedback in-process, so both backends walk closed loop: each moves away from
+        its own open-loop run (the ground truth differs by 2.4-3.2 cm), and they stay within 1 cm of
+        each other (the IMU reaches the feedback through sim_node's imu topic in one
+        and directly in the other; open loop they agree to 5e-6 m). Bad --feedback files: one line."""
+        import csv
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_feedback_')
+        scenario = os.path.join(HERE, 'push_forward.yaml')
+        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]
+        paths = {}
+        for name, extra in (('ros_ol', []), ('ros_fb', fb), ('ip_ol', ['--in-process']), ('ip_fb', fb + ['--in-process'])):
+            paths[name] = os.path.join(tmp, name + '.csv')
+            p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
+            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+
+        def xy(name):
+            with open(paths[name]) as f:
+                return [(float(r[1]), float(r[2])) for r in list(csv.reader(f))[1:]]
+
+        def gap(a, b):
+            return max(max(abs(u[0] - v[0]), abs(u[1] - v[1])) for u, v in zip(xy(a), xy(b)))
+        d = {k: gap(*k) for k in (('ros_ol', 'ip_ol'), ('ros_fb', 'ip_fb'), ('ros_ol', 'ros_fb'), ('ip_ol', 'ip_fb'))}
+        print('largest xy difference per tick [m]: %s' % ', '.join('%s-%s %.3g' % (k[0], k[1], v) for k, v in d.items()))
+        self.assertLess(d[('ros_ol', 'ip_ol')], 1e-4)
+        self.assertGreater(d[('ros_ol', 'ros_fb')], 0.01)   # closed loop through ROS
+        self.assertGreater(d[('ip_ol', 'ip_fb')], 0.01)     # closed loop in-process
+        # Closed loop through ROS is not bit-deterministic: whether a tick sees the newest imu sample
+        # depends on its arrival (measured 5.7-9.5 mm from in-process, 24-29 mm from open loop).
+        self.assertLess(d[('ros_fb', 'ip_fb')], 0.7 * min(d[('ros_ol', 'ros_fb')], d[('ip_ol', 'ip_fb')]))
+        for content, words in (({'C8': 0.1}, 'has no feedback: map'), ('[1, 2]', 'has no feedback: map')):
+            bad = os.path.join(tmp, 'bad.yaml')
+            with open(bad, 'w') as f:
+                f.write(content if isinstance(content, str) else json.dumps(content))
+            p, _ = run(scenario, os.path.join(tmp, 'bad.json'), '--feedback', bad, '--in-process')
+            lines = [l for l in p.stderr.splitlines() if l.strip()]
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertEqual(len(lines), 1, lines)
+            self.assertIn(words, lines[0])
+        p, _ = run(scenario, os.path.join(tmp, 'bad.json'), '--feedback', os.path.join(tmp, 'missing.yaml'))
+        self.assertEqual(p.returncode, 2, p.stderr)
+        self.assertIn('--feedback: no such file', p.stderr)
+
     def compare(self, scenario, args):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_backends_')
         reps = {}
