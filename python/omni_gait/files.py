@@ -92,9 +92,7 @@ def check_output_file(path, label):
     if os.path.isdir(path):
         raise ScenarioError('%s %s is a directory, not a file' % (label, path))
     parent = os.path.dirname(path)
-    anc = parent
-    while not os.path.lexists(anc):
-        anc = os.path.dirname(anc)
+    anc = _existing_ancestor(parent)
     if not os.path.isdir(anc):
         raise ScenarioError('%s %s cannot be written: %s is not a directory' % (label, path, anc))
     try:
@@ -102,13 +100,25 @@ def check_output_file(path, label):
             with open(path, 'a'):
                 pass
         elif anc == parent:
-            fd, probe = tempfile.mkstemp(dir=parent, prefix='.omni_gait_probe_')
-            os.close(fd)
-            os.remove(probe)
+            _probe_file(parent)
         else:
             os.rmdir(tempfile.mkdtemp(dir=anc, prefix='.omni_gait_probe_'))
     except (IOError, OSError) as e:
         raise ScenarioError('%s %s cannot be written: %s' % (label, path, e.strerror or e))
+
+
+def _existing_ancestor(path):
+    """`path` itself or its nearest ancestor that exists."""
+    while not os.path.lexists(path):
+        path = os.path.dirname(path)
+    return path
+
+
+def _probe_file(folder):
+    """Creates and removes a file in `folder` (OSError when files cannot be created there)."""
+    fd, probe = tempfile.mkstemp(dir=folder, prefix='.omni_gait_probe_')
+    os.close(fd)
+    os.remove(probe)
 
 
 def check_output_dir(path, label):
@@ -117,15 +127,11 @@ def check_output_dir(path, label):
     path = os.path.abspath(path)
     if os.path.lexists(path) and not os.path.isdir(path):
         raise ScenarioError('%s %s is not a directory' % (label, path))
-    anc = path
-    while not os.path.lexists(anc):
-        anc = os.path.dirname(anc)
+    anc = _existing_ancestor(path)
     if not os.path.isdir(anc):
         raise ScenarioError('%s %s cannot be created: %s is not a directory' % (label, path, anc))
     try:
-        fd, probe = tempfile.mkstemp(dir=anc, prefix='.omni_gait_probe_')
-        os.close(fd)
-        os.remove(probe)
+        _probe_file(anc)
     except (IOError, OSError) as e:
         raise ScenarioError('%s %s cannot be written: %s' % (label, path, e.strerror or e))
 
