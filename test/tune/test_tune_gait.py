@@ -416,6 +416,37 @@ class Spec(unittest.TestCase):
         self.assertEqual(tune.start_values(spec), {'max_velocity/x': spec['base_robot'].max_velocity()['x']})
         self.assertGreater(spec['base_robot'].max_velocity()['x'], 0.1)
 
+    def test_feedback_closes_the_loop_of_every_trial(self):
+        """feedback: FILE puts its feedback: map into every trial's config (closed loop in-process,
+        as run_scenario --feedback): the same parameters score otherwise than open loop; a file
+        without the map or with a value the feedback refuses is one error before anything runs."""
+        import argparse
+        tune = load_tune()
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_fb_')
+        push = write(os.path.join(tmp, 'push.yaml'), {
+            'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
+            'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
+        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
+                                  robot=None, servo_config=None, early_stop=None)
+        d = dict(GOOD, scenarios=[{'file': push}])
+        open_loop = tune.load_spec(write(os.path.join(tmp, 'ol.yaml'), d), none)
+        closed = tune.load_spec(write(os.path.join(tmp, 'fb.yaml'), dict(
+            d, feedback=os.path.join(PKG, 'config', 'feedback_sagittal.yaml'))), none)
+        params = tune.start_values(closed)
+        self.assertTrue(tune.trial_config(closed, params)['feedback']['enabled'])
+        self.assertNotIn('feedback', tune.trial_config(open_loop, params))
+        a, _ = tune.evaluate(open_loop, params)
+        b, _ = tune.evaluate(closed, params)
+        print('score open loop %r, closed loop %r' % (a, b))
+        self.assertNotEqual(a, b)
+        self.assertEqual(tune.evaluate(closed, params)[0], b)   # deterministic, closed loop too
+        bad = write(os.path.join(tmp, 'nofb.yaml'), {'C8': 0.1})
+        worse = write(os.path.join(tmp, 'badfb.yaml'), {'feedback': {'enabled': True, 'hip_pitch': {'kp': 50.0}}})
+        for f, msg in ((bad, 'has no feedback: map'), (worse, 'feedback/hip_pitch/kp')):
+            with self.assertRaises(tune.SpecError) as e:
+                tune.load_spec(write(os.path.join(tmp, 'x.yaml'), dict(d, feedback=f)), none)
+            self.assertIn(msg, str(e.exception))
+
     def test_bad_early_stop(self):
         self.bad(lambda s, t: s.update(early_stop='yes'), 'early_stop')
 

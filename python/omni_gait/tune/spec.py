@@ -8,6 +8,8 @@ Spec (YAML; relative paths are relative to the spec file):
                                          #   --urdf, --robot, --servo-config (which override them)
     storage: tune.db                     # SQLite file, or a database URL (sqlite:///F, postgresql://...)
     start_config: ../config/nimbro_op_sim.yaml
+    feedback: ../config/feedback_sagittal.yaml   # optional: every trial closed loop with this feedback: map
+                                         #   (as run_scenario --feedback; the gains are not searched)
     parameters:                          # the search space: any of C1-C27, Ct0, Ct1, nominal_period,
       C17: {low: 0.03, high: 0.05}       #   max_velocity/x, max_velocity/y, max_velocity/phi;
       C25: {low: 0.06, high: 0.1, why: "..."}   # optional log: true, step: S, why (into the output)
@@ -63,7 +65,7 @@ from ..scenario import check_gait_config, check_simulation, fall_criteria, find_
 PROG = 'tune_gait'
 MAXV_KEYS = ('max_velocity/x', 'max_velocity/y', 'max_velocity/phi')
 OBJECTIVE_DEFAULTS = {'speed': 1.0, 'overshoot': 0.5, 'fall': 3.0, 'tilt': 0.5, 'heading': 0.5}
-TOP_KEYS = ('study', 'urdf', 'robot', 'servo_config', 'storage', 'start_config', 'parameters', 'notes', 'scenarios',
+TOP_KEYS = ('study', 'urdf', 'robot', 'servo_config', 'storage', 'start_config', 'feedback', 'parameters', 'notes', 'scenarios',
             'servo', 'objective', 'randomize',
             'trials',
             'workers', 'backend', 'seed', 'sampler', 'sigma0', 'calibrate', 'warm_start', 'verify',
@@ -164,6 +166,15 @@ def load_spec(path, overrides):
     if err:
         raise SpecError('start_config: %s' % err)
     s['start'] = start
+    s['feedback'] = None
+    if raw.get('feedback') is not None:   # closed loop: the map goes into every trial's config
+        s['feedback'] = _path(base, raw['feedback'], 'feedback')
+        if not os.path.lexists(s['feedback']):
+            raise SpecError('feedback: no such file %s' % s['feedback'])
+        fb = read_yaml(s['feedback'], 'feedback %s' % s['feedback'])
+        if not isinstance(fb, dict) or not isinstance(fb.get('feedback'), dict):
+            raise SpecError('feedback: %s has no feedback: map (see config/feedback.yaml)' % s['feedback'])
+        start['feedback'] = fb['feedback']
     # The robot: the spec's urdf, robot, servo_config (relative to the spec), the command line's on top.
     files = {}
     for key, opt in (('urdf', 'urdf'), ('robot', 'robot'), ('servo_config', 'servo_config')):
@@ -261,7 +272,8 @@ def load_spec(path, overrides):
             raise SpecError('%s.file: %s: %s' % (w, f, err))
         sc['servo'] = dict(sc['servo'], **servo_all)   # the spec's servo overrides on every scenario
         # What sim_node or walk_probe would be started with, checked by the simulator itself.
-        err = check_simulation(sc, pkg, base_robot, s['start_config'])
+        # (With the spec's feedback map: walk_probe --feedback checks it as well.)
+        err = check_simulation(dict(sc, feedback=start.get('feedback')), pkg, base_robot, s['start_config'])
         if err:
             raise SpecError('%s.file: %s: simulator configuration: %s' % (w, f, err))
         if sc['gait_params']:
