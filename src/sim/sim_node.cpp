@@ -457,9 +457,9 @@ int main(int argc, char** argv) {
               robot_path.empty() ? "the default joint names" : robot_path.c_str(), error.c_str());
     return 1;
   } else {
-    RobotModel bodies;  // not even a robot the simulator takes: that one line, not a warning first
+    PhysicsModel bodies;  // not even a robot the simulator takes: that one line, not a warning first
     std::string sim_error;
-    if (!RobotModel::fromUrdf(urdf, &bodies, &sim_error)) {
+    if (!PhysicsModel::fromUrdf(urdf, &bodies, &sim_error)) {
       ROS_FATAL("sim_node: invalid robot_description or configuration: %s", sim_error.c_str());
       return 1;
     }

@@ -48,7 +48,7 @@ std::unique_ptr<Simulator> Simulator::create(const std::string& urdf_xml, const 
                                              const std::string& urdf_dir) {
   initOde();
   std::unique_ptr<Simulator> s(new Simulator());
-  if (!RobotModel::fromUrdf(urdf_xml, &s->model_, error, urdf_dir)) return nullptr;
+  if (!PhysicsModel::fromUrdf(urdf_xml, &s->model_, error, urdf_dir)) return nullptr;
   const SimConfig& c = sim;
   auto bad = [](double v, double lo, double hi) { return !(std::isfinite(v) && v >= lo && v <= hi); };
   const char* what = nullptr;

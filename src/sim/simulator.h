@@ -59,7 +59,7 @@ class Simulator {
   /// (sim_robot.h, from the robot layer) give the servos their settings by role, the stiff preset
   /// its leg joints and the self-collision its two leg chains; sim.start_positions is the start
   /// pose (by URDF joint name; others 0). `urdf_dir`: the URDF file's folder, for mesh file names
-  /// relative to it ("" when not known; RobotModel::fromUrdf()); model().notes says what became
+  /// relative to it ("" when not known; PhysicsModel::fromUrdf()); model().notes says what became
   /// of mesh-only collisions.
   static std::unique_ptr<Simulator> create(const std::string& urdf_xml, const JointRoles& roles, const SimConfig& sim,
                                            const ServoConfig& servos, std::string* error,
@@ -75,7 +75,7 @@ class Simulator {
   Simulator(const Simulator&) = delete;
   Simulator& operator=(const Simulator&) = delete;
 
-  const RobotModel& model() const { return model_; }
+  const PhysicsModel& model() const { return model_; }
   const SimConfig& config() const { return config_; }
   double dt() const { return config_.physics_dt; }
   int numJoints() const { return static_cast<int>(model_.joints.size()); }
@@ -151,7 +151,7 @@ class Simulator {
     int steps_left = 0;
   };
 
-  RobotModel model_;
+  PhysicsModel model_;
   SimConfig config_;
   ServoConfig servo_config_;
   std::vector<ServoParams> servo_params_;

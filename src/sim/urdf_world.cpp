@@ -40,25 +40,25 @@ Eigen::Matrix3d fromOde(const dReal* R) {
   return M;
 }
 
-int RobotModel::linkIndex(const std::string& name) const {
+int PhysicsModel::linkIndex(const std::string& name) const {
   for (size_t i = 0; i < links.size(); ++i)
     if (links[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
-int RobotModel::jointIndex(const std::string& name) const {
+int PhysicsModel::jointIndex(const std::string& name) const {
   for (size_t i = 0; i < joints.size(); ++i)
     if (joints[i].name == name) return static_cast<int>(i);
   return -1;
 }
 
-double RobotModel::totalMass() const {
+double PhysicsModel::totalMass() const {
   double m = 0.0;
   for (const auto& b : bodies) m += b.mass;
   return m;
 }
 
-bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* error, const std::string& urdf_dir) {
+bool PhysicsModel::fromUrdf(const std::string& xml, PhysicsModel* out, std::string* error, const std::string& urdf_dir) {
   if (xml.find("<robot") == std::string::npos) {
     *error = "robot_description is not a URDF (no <robot> element)";
     return false;
@@ -70,7 +70,7 @@ bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* 
     *error = "robot_description could not be parsed as URDF (urdfdom rejected it)";
     return false;
   }
-  RobotModel m;
+  PhysicsModel m;
   std::string err;
   // Depth-first from the root: parents are stored before their children.
   std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
@@ -222,7 +222,7 @@ bool RobotModel::fromUrdf(const std::string& xml, RobotModel* out, std::string* 
   return true;
 }
 
-void RobotModel::forwardKinematics(const std::vector<double>& q, const Eigen::Isometry3d& root,
+void PhysicsModel::forwardKinematics(const std::vector<double>& q, const Eigen::Isometry3d& root,
                                    std::vector<Eigen::Isometry3d>* poses) const {
   poses->resize(links.size());
   for (size_t i = 0; i < links.size(); ++i) {
@@ -237,7 +237,7 @@ void RobotModel::forwardKinematics(const std::vector<double>& q, const Eigen::Is
   }
 }
 
-std::vector<int> legOfBodies(const RobotModel& m, const std::array<std::string, 2>& leg_root) {
+std::vector<int> legOfBodies(const PhysicsModel& m, const std::array<std::string, 2>& leg_root) {
   std::vector<int> link_leg(m.links.size(), -1);
   for (int s = 0; s < 2; ++s) {
     const int j = leg_root[s].empty() ? -1 : m.jointIndex(leg_root[s]);
@@ -250,7 +250,7 @@ std::vector<int> legOfBodies(const RobotModel& m, const std::array<std::string, 
   return body_leg;
 }
 
-OdeRobot buildOdeRobot(const RobotModel& m, dWorldID world, dSpaceID space,
+OdeRobot buildOdeRobot(const PhysicsModel& m, dWorldID world, dSpaceID space,
                        const std::vector<JointDrive>& drives, const DriveModel& model,
                        const std::vector<int>& body_leg, double stop_erp, double stop_cfm) {
   OdeRobot r;
@@ -380,7 +380,7 @@ OdeRobot buildOdeRobot(const RobotModel& m, dWorldID world, dSpaceID space,
   return r;
 }
 
-void placeOdeRobot(const RobotModel& m, const OdeRobot& r, const std::vector<Eigen::Isometry3d>& poses) {
+void placeOdeRobot(const PhysicsModel& m, const OdeRobot& r, const std::vector<Eigen::Isometry3d>& poses) {
   for (size_t b = 0; b < m.bodies.size(); ++b) {
     const Body& bd = m.bodies[b];
     const Eigen::Isometry3d& T = poses[bd.root_link];

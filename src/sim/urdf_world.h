@@ -1,4 +1,4 @@
-// URDF -> rigid bodies for ODE. RobotModel is the kinematic and inertial description read from a
+// URDF -> rigid bodies for ODE. PhysicsModel is the kinematic and inertial description read from a
 // URDF with urdfdom (links joined by fixed joints are lumped into one body, as Gazebo does);
 // buildOdeRobot() creates the ODE bodies (at the bodies' centres of mass, with their inertia
 // tensors), collision geoms and hinges (with limits and Coulomb friction) in a given pose.
@@ -53,8 +53,12 @@ struct Body {
   std::vector<Shape> shapes;
 };
 
-/// The robot as read from a URDF. Links are stored parents first.
-struct RobotModel {
+/// The robot's rigid-body physics as read from a URDF: links, hinges with their dynamics, lumped
+/// bodies with masses, inertias and collision shapes. Links are stored parents first. What the gait
+/// reads from the same URDF (leg and arm chains, joint map, signs, offsets, limits, lengths, the
+/// halt pose) is the robot layer's (robot/robot_model.h, omni_gait::robot::RobotModel); the
+/// simulator takes its joint roles and start pose from there.
+struct PhysicsModel {
   std::vector<Link> links;
   std::vector<Joint> joints;
   std::vector<Body> bodies;  ///< bodies[0] holds the root link
@@ -68,7 +72,7 @@ struct RobotModel {
   /// cylinders are ignored; a link that collides only as meshes collides as their bounding boxes
   /// (mesh_bounds.h: read with assimp; relative file names from `urdf_dir`, the URDF file's
   /// folder, "" when not known), each posed by its collision's origin, with a line in `notes`.
-  static bool fromUrdf(const std::string& xml, RobotModel* out, std::string* error,
+  static bool fromUrdf(const std::string& xml, PhysicsModel* out, std::string* error,
                        const std::string& urdf_dir = "");
 
   int linkIndex(const std::string& name) const;
@@ -130,7 +134,7 @@ struct DriveModel {
 
 /// Per body of `m`: 0 when it lies below the joint `leg_root[0]` (the right leg), 1 below
 /// `leg_root[1]` (the left leg), else -1 (a name that is "" or not in `m` heads no leg).
-std::vector<int> legOfBodies(const RobotModel& m, const std::array<std::string, 2>& leg_root);
+std::vector<int> legOfBodies(const PhysicsModel& m, const std::array<std::string, 2>& leg_root);
 
 /// Creates the robot in `world`/`space` in its zero pose with the root link at the origin (ODE
 /// takes a hinge's zero angle from the pose at creation). `drives[j]` is joint j's gearbox:
@@ -138,12 +142,12 @@ std::vector<int> legOfBodies(const RobotModel& m, const std::array<std::string, 
 /// backlash are built as `model` says. Hinges are attached (child, parent), so that
 /// dJointGetHingeAngle is the URDF angle (child about +axis w.r.t. the parent). `body_leg`
 /// (legOfBodies(); empty: no legs) puts the two legs' geoms in kCatRightLeg and kCatLeftLeg.
-OdeRobot buildOdeRobot(const RobotModel& m, dWorldID world, dSpaceID space,
+OdeRobot buildOdeRobot(const PhysicsModel& m, dWorldID world, dSpaceID space,
                        const std::vector<JointDrive>& drives, const DriveModel& model,
                        const std::vector<int>& body_leg, double stop_erp, double stop_cfm);
 
 /// Moves the bodies to the link poses of forwardKinematics() and zeroes their velocities.
-void placeOdeRobot(const RobotModel& m, const OdeRobot& r,
+void placeOdeRobot(const PhysicsModel& m, const OdeRobot& r,
                    const std::vector<Eigen::Isometry3d>& link_poses);
 
 /// Eigen <-> ODE rotation helpers.

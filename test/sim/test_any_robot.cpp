@@ -38,7 +38,7 @@ std::unique_ptr<Simulator> kidsize(const ServoConfig& servo = servoConfig("confi
 
 /// The links below URDF joint `name` (its child and every descendant), by walking the model's
 /// parent indices.
-std::set<int> linksBelow(const RobotModel& m, const std::string& joint) {
+std::set<int> linksBelow(const PhysicsModel& m, const std::string& joint) {
   std::set<int> out;
   const int top = m.joints[m.jointIndex(joint)].child_link;
   for (int i = 0; i < static_cast<int>(m.links.size()); ++i)
@@ -65,7 +65,7 @@ TEST(AnyRobot, DefaultStartIsTheFormerHandListBitForBit) {
 
 TEST(AnyRobot, LegsFromTheTreeAreTheFormerNameRuleOnTheProjectRobot) {
   auto s = makeSim();
-  const RobotModel& m = s->model();
+  const PhysicsModel& m = s->model();
   int legs[2] = {0, 0};
   for (int b = 0; b < static_cast<int>(m.bodies.size()); ++b) {
     const std::string& n = m.bodies[b].name;
@@ -81,7 +81,7 @@ TEST(AnyRobot, LegsFromTheTreeAreTheFormerNameRuleOnTheProjectRobot) {
 
 TEST(AnyRobot, KidSizeLegsAreTheBodiesBelowTheHipYawJoints) {
   auto s = kidsize();
-  const RobotModel& m = s->model();
+  const PhysicsModel& m = s->model();
   const std::set<int> left = linksBelow(m, "LHipYaw"), right = linksBelow(m, "r_hip_yaw_joint");
   int legs[2] = {0, 0};
   for (int b = 0; b < static_cast<int>(m.bodies.size()); ++b) {
@@ -215,9 +215,9 @@ TEST(AnyRobot, MeshOnlyCollisionIsOneLineNamingTheLink) {
   ASSERT_NE(at, std::string::npos);
   std::string only = urdf;
   only.replace(at + pose.size(), cyl.size(), mesh);
-  RobotModel m;
+  PhysicsModel m;
   std::string error;
-  EXPECT_FALSE(RobotModel::fromUrdf(only, &m, &error));
+  EXPECT_FALSE(PhysicsModel::fromUrdf(only, &m, &error));
   // The package does not exist: what went wrong, then what to add (test_mesh.cpp: meshes it reads).
   EXPECT_EQ(error.rfind("link LShank collides only as a mesh, and its mesh package://x/shank.stl cannot be read: no "
                         "package 'x'", 0), 0u) << error;
@@ -226,9 +226,9 @@ TEST(AnyRobot, MeshOnlyCollisionIsOneLineNamingTheLink) {
   // A mesh beside the cylinder: the cylinder is used, the mesh ignored.
   std::string beside = urdf;
   beside.insert(at, "<collision>" + mesh + "</collision>");
-  ASSERT_TRUE(RobotModel::fromUrdf(beside, &m, &error)) << error;
-  RobotModel plain;
-  ASSERT_TRUE(RobotModel::fromUrdf(urdf, &plain, &error)) << error;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(beside, &m, &error)) << error;
+  PhysicsModel plain;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(urdf, &plain, &error)) << error;
   const int b = m.links[m.linkIndex("LShank")].body;
   EXPECT_EQ(m.bodies[b].shapes.size(), plain.bodies[b].shapes.size());
   EXPECT_EQ(m.bodies[b].shapes.size(), 1u);

@@ -1,4 +1,4 @@
-// Mesh-only collisions (mesh_bounds.h, RobotModel::fromUrdf): a link that collides only as meshes
+// Mesh-only collisions (mesh_bounds.h, PhysicsModel::fromUrdf): a link that collides only as meshes
 // collides as their bounding boxes (STL, OBJ, Collada with a node transform; relative, file:// and
 // package:// names; scale; the collision's origin), an unreadable mesh (missing, garbage, flat,
 // empty, an unknown package, a relative name without a folder) is one line naming the link, the
@@ -97,7 +97,7 @@ std::string meshCollision(const std::string& filename) {
 /// Expects the left foot's one shape to be kFootStl's box through meshCollision(): by hand, the
 /// scaled box is x [-0.1, 0.3], y [-0.03, 0.03], z [0, 0.01] (edges 0.4, 0.06, 0.01, centre
 /// (0.1, 0, 0.005)); yaw pi/2 takes the centre to (0, 0.1, 0.005), plus the origin (0.01, 0.12, -0.025).
-void expectFootBox(const RobotModel& m) {
+void expectFootBox(const PhysicsModel& m) {
   const Link& foot = m.links[m.linkIndex("left_foot")];
   ASSERT_EQ(m.bodies[foot.body].root_link, m.linkIndex("left_foot"));  // its own body: in_body = identity
   const std::vector<Shape>& shapes = m.bodies[foot.body].shapes;
@@ -115,15 +115,15 @@ void expectFootBox(const RobotModel& m) {
 
 TEST(MeshCollision, MeshOnlyFootCollidesAsItsBoundingBox) {
   MeshDir d;
-  RobotModel m;
+  PhysicsModel m;
   std::string error;
-  ASSERT_TRUE(RobotModel::fromUrdf(leftFoot(meshCollision("meshes/foot.stl")), &m, &error, d.dir)) << error;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(leftFoot(meshCollision("meshes/foot.stl")), &m, &error, d.dir)) << error;
   expectFootBox(m);
   ASSERT_EQ(m.notes.size(), 1u);
   EXPECT_EQ(m.notes[0], "link left_foot: mesh meshes/foot.stl collides as its bounding box 0.400 x 0.060 x 0.010 m");
   // The other bodies as in the project's robot.
-  RobotModel plain;
-  ASSERT_TRUE(RobotModel::fromUrdf(readFile(sourcePath("urdf/omni_gait.urdf")), &plain, &error)) << error;
+  PhysicsModel plain;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(readFile(sourcePath("urdf/omni_gait.urdf")), &plain, &error)) << error;
   ASSERT_EQ(m.bodies.size(), plain.bodies.size());
   for (std::size_t b = 0; b < m.bodies.size(); ++b) {
     if (m.bodies[b].name == "left_foot") continue;
@@ -133,18 +133,18 @@ TEST(MeshCollision, MeshOnlyFootCollidesAsItsBoundingBox) {
 
 TEST(MeshCollision, FileAndPackageNamesAndObjReadTheSameBox) {
   MeshDir d;
-  RobotModel m;
+  PhysicsModel m;
   std::string error;
-  ASSERT_TRUE(RobotModel::fromUrdf(leftFoot(meshCollision("file://" + d.dir + "/meshes/foot.stl")), &m, &error))
+  ASSERT_TRUE(PhysicsModel::fromUrdf(leftFoot(meshCollision("file://" + d.dir + "/meshes/foot.stl")), &m, &error))
       << error;
   expectFootBox(m);
-  ASSERT_TRUE(RobotModel::fromUrdf(leftFoot(meshCollision(d.dir + "/meshes/foot.obj")), &m, &error)) << error;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(leftFoot(meshCollision(d.dir + "/meshes/foot.obj")), &m, &error)) << error;
   expectFootBox(m);
   // package://: the package through ROS_PACKAGE_PATH (an entry holding it), no ROS.
   const char* old = std::getenv("ROS_PACKAGE_PATH");
   const std::string saved = old ? old : "";
   setenv("ROS_PACKAGE_PATH", ("/nonexistent:" + d.dir).c_str(), 1);
-  const bool ok = RobotModel::fromUrdf(leftFoot(meshCollision("package://meshpkg/meshes/foot.stl")), &m, &error);
+  const bool ok = PhysicsModel::fromUrdf(leftFoot(meshCollision("package://meshpkg/meshes/foot.stl")), &m, &error);
   if (old) setenv("ROS_PACKAGE_PATH", saved.c_str(), 1);
   else unsetenv("ROS_PACKAGE_PATH");
   ASSERT_TRUE(ok) << error;
@@ -165,9 +165,9 @@ TEST(MeshCollision, ColladaNodeTransformsAndUnitAreApplied) {
 
 /// fromUrdf()'s error for the left foot colliding as `collision` (with `urdf_dir`).
 std::string footError(const std::string& collision, const std::string& urdf_dir) {
-  RobotModel m;
+  PhysicsModel m;
   std::string error;
-  EXPECT_FALSE(RobotModel::fromUrdf(leftFoot(collision), &m, &error, urdf_dir));
+  EXPECT_FALSE(PhysicsModel::fromUrdf(leftFoot(collision), &m, &error, urdf_dir));
   EXPECT_EQ(error.find('\n'), std::string::npos) << error;
   EXPECT_NE(error.find("; add a <collision> with a <box size=\"x y z\"/>"), std::string::npos) << error;
   return error;
@@ -207,18 +207,18 @@ TEST(MeshCollision, UnreadableMeshIsOneLineNamingTheLinkTheFileAndTheReason) {
 
 TEST(MeshCollision, MeshBesideABoxIsIgnored) {
   MeshDir d;
-  RobotModel m, plain;
+  PhysicsModel m, plain;
   std::string error;
   const std::string both = kLeftFootBox + meshCollision("meshes/foot.stl");
-  ASSERT_TRUE(RobotModel::fromUrdf(leftFoot(both), &m, &error, d.dir)) << error;
-  ASSERT_TRUE(RobotModel::fromUrdf(readFile(sourcePath("urdf/omni_gait.urdf")), &plain, &error)) << error;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(leftFoot(both), &m, &error, d.dir)) << error;
+  ASSERT_TRUE(PhysicsModel::fromUrdf(readFile(sourcePath("urdf/omni_gait.urdf")), &plain, &error)) << error;
   EXPECT_TRUE(m.notes.empty());
   const int b = m.links[m.linkIndex("left_foot")].body;
   ASSERT_EQ(m.bodies[b].shapes.size(), 1u);
   EXPECT_EQ(m.bodies[b].shapes[0].dims, plain.bodies[b].shapes[0].dims);
   EXPECT_TRUE(m.bodies[b].shapes[0].pose.isApprox(plain.bodies[b].shapes[0].pose, 0.0));
   // Even an unreadable mesh beside the box is no error: it is not read.
-  ASSERT_TRUE(RobotModel::fromUrdf(leftFoot(kLeftFootBox + meshCollision("meshes/missing.stl")), &m, &error, d.dir))
+  ASSERT_TRUE(PhysicsModel::fromUrdf(leftFoot(kLeftFootBox + meshCollision("meshes/missing.stl")), &m, &error, d.dir))
       << error;
 }
 
@@ -227,9 +227,9 @@ TEST(MeshCollision, ProjectRobotsLoadAsBefore) {
   // robot layer's independent reading of the collisions), and nothing is noted.
   for (const char* urdf : {"urdf/omni_gait.urdf", "urdf/kidsize.urdf"}) {
     const std::string xml = readFile(sourcePath(urdf));
-    RobotModel m;
+    PhysicsModel m;
     std::string error;
-    ASSERT_TRUE(RobotModel::fromUrdf(xml, &m, &error, sourcePath("urdf"))) << error;
+    ASSERT_TRUE(PhysicsModel::fromUrdf(xml, &m, &error, sourcePath("urdf"))) << error;
     EXPECT_TRUE(m.notes.empty()) << urdf;
     const std::vector<rb::CollisionShape> want = rb::collisionShapes(xml, &error);
     std::size_t n = 0;

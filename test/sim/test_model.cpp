@@ -37,7 +37,7 @@ TEST(Model, UrdfHasTheIssuesProportions) {
 
 TEST(Model, JointAxesFollowTheConventions) {
   auto s = makeSim();
-  const RobotModel& m = s->model();
+  const PhysicsModel& m = s->model();
   const std::pair<const char*, Eigen::Vector3d> axes[] = {
       {"hip_yaw", Eigen::Vector3d::UnitZ()},        {"hip_roll", Eigen::Vector3d::UnitX()},
       {"hip_pitch", Eigen::Vector3d::UnitY()},      {"knee", Eigen::Vector3d::UnitY()},
@@ -76,7 +76,7 @@ TEST(Model, JointAxesFollowTheConventions) {
 
 TEST(Model, OdeMassesAndInertiasEqualTheUrdfs) {
   auto s = makeSim();
-  const RobotModel& m = s->model();
+  const PhysicsModel& m = s->model();
   auto u = urdf::parseURDF(readFile(sourcePath("urdf/omni_gait.urdf")));
   double total = 0.0;
   for (size_t b = 0; b < m.bodies.size(); ++b) {
@@ -145,7 +145,7 @@ TEST(Model, StartPoseIsTheGaitsHaltPose) {
 
 TEST(Model, HingeAnglesMatchTheForwardKinematics) {
   auto s = makeSim();
-  const RobotModel& m = s->model();
+  const PhysicsModel& m = s->model();
   for (int j = 0; j < s->numJoints(); ++j)
     EXPECT_NEAR(dJointGetHingeAngle(s->joint(j)), s->startPositions()[j], 1e-9) << m.joints[j].name;
   // Feet flat but rolled 0.03 rad outward (Table I C4): outer sole edge up; lowest point on the floor.
@@ -158,14 +158,14 @@ TEST(Model, HingeAnglesMatchTheForwardKinematics) {
 }
 
 TEST(Model, BadUrdfIsRejectedWithOneLine) {
-  RobotModel m;
+  PhysicsModel m;
   std::string e;
-  EXPECT_FALSE(RobotModel::fromUrdf("", &m, &e));
+  EXPECT_FALSE(PhysicsModel::fromUrdf("", &m, &e));
   EXPECT_FALSE(e.empty());
   EXPECT_EQ(e.find('\n'), std::string::npos);
-  EXPECT_FALSE(RobotModel::fromUrdf("<robot name='x'><link name='a'/><joint name='j' type='revolute'>"
+  EXPECT_FALSE(PhysicsModel::fromUrdf("<robot name='x'><link name='a'/><joint name='j' type='revolute'>"
                                     "<parent link='a'/><child link='nope'/></joint></robot>", &m, &e));
-  EXPECT_FALSE(RobotModel::fromUrdf("<robot name='x'><link name='a'><inertial><mass value='1'/>"
+  EXPECT_FALSE(PhysicsModel::fromUrdf("<robot name='x'><link name='a'><inertial><mass value='1'/>"
                                     "<inertia ixx='1' iyy='1' izz='1' ixy='0' ixz='0' iyz='0'/></inertial></link>"
                                     "<joint name='j' type='prismatic'><parent link='a'/><child link='b'/>"
                                     "<limit lower='0' upper='1' effort='1' velocity='1'/></joint><link name='b'/></robot>",
