@@ -39,6 +39,7 @@ constexpr const char* kUsage =
     "  --param-ranges       print the engine's validated range of every gait parameter as CSV\n"
     "                       (name,lo,hi,lo_open,hi_open,default,unit; relations between parameters\n"
     "                       are checked when a config is loaded) and exit\n"
+    "  --feedback-param-ranges  the same for the balance feedback's parameters (feedback/...)\n"
     "  --param-table        print every gait and arm parameter (name, denotation, default, unit,\n"
     "                       range, live slew rate, meaning), then gait_node's own and the balance\n"
     "                       feedback's, as the README's Markdown tables and exit\n"
@@ -53,6 +54,18 @@ void printParamRanges() {
     const omni_gait::ParamRange& r = p.range;
     std::printf("%s,%.17g,%.17g,%d,%d,%.17g,%s\n", p.name, r.lo, r.hi, r.lo_open ? 1 : 0, r.hi_open ? 1 : 0,
                 defaults.*(p.member), p.unit);
+  }
+}
+
+/// The balance feedback's numeric parameters (feedbackParams()) as --param-ranges does the gait's,
+/// named feedback/<name> as in YAML and on the parameter server: what tune_gait searches them in.
+void printFeedbackParamRanges() {
+  const omni_gait::FeedbackConfig defaults;
+  std::printf("name,lo,hi,lo_open,hi_open,default,unit\n");
+  for (const omni_gait::FeedbackParam& p : omni_gait::feedbackParams()) {
+    const omni_gait::ParamRange& r = p.range;
+    std::printf("feedback/%s,%.17g,%.17g,%d,%d,%.17g,%s\n", p.name().c_str(), r.lo, r.hi, r.lo_open ? 1 : 0,
+                r.hi_open ? 1 : 0, p.of(defaults), p.unit);
   }
 }
 
@@ -248,6 +261,9 @@ int main(int argc, char** argv) {
       if (!parseDouble(v, &dt) || !std::isfinite(dt) || !(dt > 0.0) || dt > 1.0) fail("--dt must be a number of seconds in (0, 1], got '" + v + "'");
     } else if (arg == "--param-ranges") {
       printParamRanges();
+      return 0;
+    } else if (arg == "--feedback-param-ranges") {
+      printFeedbackParamRanges();
       return 0;
     } else if (arg == "--param-table") {
       printParamTable();

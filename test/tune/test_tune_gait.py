@@ -447,6 +447,44 @@ class Spec(unittest.TestCase):
                 tune.load_spec(write(os.path.join(tmp, 'x.yaml'), dict(d, feedback=f)), none)
             self.assertIn(msg, str(e.exception))
 
+    def test_feedback_gains_are_searched_in_the_feedback_map(self):
+        """parameters feedback/<action>/<gain> (ranges from gait_pattern --feedback-param-ranges): each
+        trial's value goes into its config's feedback map and changes the closed-loop score; searched
+        with the feedback off, or outside its range: one error naming the parameter."""
+        import argparse
+        tune = load_tune()
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_gains_')
+        push = write(os.path.join(tmp, 'push.yaml'), {
+            'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
+            'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
+        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
+                                  robot=None, servo_config=None, early_stop=None)
+        fb = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
+        gains = {'feedback/hip_pitch/kp': {'low': 0.0, 'high': 1.0}, 'feedback/learn_strides': {'low': 5.0, 'high': 40.0}}
+        d = dict(GOOD, scenarios=[{'file': push}], feedback=fb, parameters=gains)
+        spec = tune.load_spec(write(os.path.join(tmp, 'spec.yaml'), d), none)
+        with open(fb) as f:
+            sagittal = yaml.safe_load(f)['feedback']
+        self.assertEqual(tune.start_values(spec), {'feedback/hip_pitch/kp': sagittal['hip_pitch']['kp'],
+                                                   'feedback/learn_strides': sagittal['learn_strides']})
+        cfg = tune.trial_config(spec, {'feedback/hip_pitch/kp': 0.9, 'feedback/learn_strides': 5.0})
+        self.assertEqual(cfg['feedback']['hip_pitch']['kp'], 0.9)
+        self.assertEqual(cfg['feedback']['learn_strides'], 5.0)
+        self.assertEqual(cfg['feedback']['hip_pitch']['kd'], sagittal['hip_pitch']['kd'])   # the rest as the file
+        a, _ = tune.evaluate(spec, {'feedback/hip_pitch/kp': 0.0, 'feedback/learn_strides': 5.0})
+        b, _ = tune.evaluate(spec, {'feedback/hip_pitch/kp': 1.0, 'feedback/learn_strides': 5.0})
+        print('score with hip pitch kp 0: %r, kp 1: %r' % (a, b))
+        self.assertNotEqual(a, b)
+        for extra, msg in (({'feedback': None}, 'searched with the feedback off'),
+                           ({'parameters': {'feedback/hip_pitch/kp': {'low': 0.0, 'high': 30.0}}}, 'outside'),
+                           ({'parameters': {'feedback/hip_pitch/kq': {'low': 0.0, 'high': 1.0}}}, 'unknown parameter')):
+            bad = dict(d, **extra)
+            if bad['feedback'] is None:
+                bad.pop('feedback')
+            with self.assertRaises(tune.SpecError) as e:
+                tune.load_spec(write(os.path.join(tmp, 'bad.yaml'), bad), none)
+            self.assertIn(msg, str(e.exception))
+
     def test_bad_early_stop(self):
         self.bad(lambda s, t: s.update(early_stop='yes'), 'early_stop')
 

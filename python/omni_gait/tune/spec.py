@@ -86,9 +86,10 @@ check_config = check_gait_config
 
 
 
-def param_ranges():
-    """{name: (lo, hi, lo_open, hi_open, default, unit)} from `gait_pattern --param-ranges`."""
-    out = subprocess.run([find_tool('gait_pattern', 'OMNI_GAIT_GAIT_PATTERN'), '--param-ranges'],
+def param_ranges(option='--param-ranges'):
+    """{name: (lo, hi, lo_open, hi_open, default, unit)} from `gait_pattern --param-ranges` (the
+    gait's), or with option '--feedback-param-ranges' the balance feedback's (feedback/...)."""
+    out = subprocess.run([find_tool('gait_pattern', 'OMNI_GAIT_GAIT_PATTERN'), option],
                          stdout=subprocess.PIPE, universal_newlines=True, check=True).stdout
     rows = list(csv.DictReader(out.splitlines()))
     return {r['name']: (float(r['lo']), float(r['hi']), r['lo_open'] == '1', r['hi_open'] == '1',
@@ -189,15 +190,20 @@ def load_spec(path, overrides):
 
     ranges = param_ranges()
     s['ranges'] = ranges
+    fb_ranges = param_ranges('--feedback-param-ranges')   # feedback/<name>: searched closed loop only
+    s['feedback_ranges'] = fb_ranges
     params = raw.get('parameters')
     if not isinstance(params, dict) or not params:
         raise SpecError('parameters: expected a non-empty mapping NAME: {low, high}')
     s['parameters'] = {}
     for name, b in params.items():
         w = 'parameters.%s' % name
-        if name not in ranges and name not in MAXV_KEYS:
-            raise SpecError('%s: unknown parameter (known: C1-C27, Ct0, Ct1, nominal_period, %s)' % (
-                w, ', '.join(MAXV_KEYS)))
+        if name not in ranges and name not in MAXV_KEYS and name not in fb_ranges:
+            raise SpecError('%s: unknown parameter (known: C1-C27, Ct0, Ct1, nominal_period, %s, '
+                            'feedback/<action>/<gain>, feedback/<global>)' % (w, ', '.join(MAXV_KEYS)))
+        if name in fb_ranges and (start.get('feedback') or {}).get('enabled') != 1:
+            raise SpecError('%s: a feedback parameter is searched with the feedback off: give feedback: FILE '
+                            '(a feedback: map with enabled: true, config/feedback_sagittal.yaml)' % w)
         if not isinstance(b, dict):
             raise SpecError('%s: expected {low: L, high: H}, got %r' % (w, b))
         for k in b:
@@ -209,8 +215,8 @@ def load_spec(path, overrides):
         lo, hi = _num(b['low'], w + '.low'), _num(b['high'], w + '.high')
         if not lo < hi:
             raise SpecError('%s: low must be below high, got [%g, %g]' % (w, lo, hi))
-        if name in ranges:
-            rlo, rhi, lo_open, hi_open = ranges[name][:4]
+        if name in ranges or name in fb_ranges:
+            rlo, rhi, lo_open, hi_open = (ranges.get(name) or fb_ranges[name])[:4]
             rng = '%s%g, %g%s' % ('(' if lo_open else '[', rlo, rhi, ')' if hi_open else ']')
             for k, v in (('low', lo), ('high', hi)):
                 if v < rlo or v > rhi or (lo_open and v == rlo) or (hi_open and v == rhi):

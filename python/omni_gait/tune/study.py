@@ -87,6 +87,15 @@ def suggest(trial, spec):
     return params
 
 
+def feedback_start(spec, name):
+    """The start value of feedback parameter `name` (feedback/...): the start's feedback map, else the
+    feedback's default."""
+    d = spec['start'].get('feedback') or {}
+    for p in name.split('/')[1:]:
+        d = d.get(p) if isinstance(d, dict) else None
+    return d if isinstance(d, (int, float)) and not isinstance(d, bool) else spec['feedback_ranges'][name][4]
+
+
 def start_values(spec):
     v = {}
     for name, b in spec['parameters'].items():
@@ -96,7 +105,7 @@ def start_values(spec):
             if x is None:
                 x = spec['base_robot'].max_velocity()[axis]
         else:
-            x = spec['start'].get(name, spec['ranges'][name][4])
+            x = spec['start'].get(name, spec['ranges'][name][4]) if name in spec['ranges'] else feedback_start(spec, name)
         v[name] = min(max(float(x), b['low']), b['high'])
     return v
 

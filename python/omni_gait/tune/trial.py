@@ -45,6 +45,12 @@ def trial_config(spec, params):
     for k, v in params.items():
         if k in MAXV_KEYS:
             cfg.setdefault('max_velocity', {})[k.split('/')[1]] = float(v)
+        elif k.startswith('feedback/'):   # feedback/<global> or feedback/<action>/<gain>, in the feedback map
+            *path, key = k.split('/')[1:]
+            d = cfg.setdefault('feedback', {})
+            for p in path:
+                d = d.setdefault(p, {})
+            d[key] = float(v)
         else:
             cfg[k] = float(v)
     return cfg
