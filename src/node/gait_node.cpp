@@ -1,5 +1,7 @@
 #include "node/gait_node.h"
 
+#include <chrono>
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -24,6 +26,9 @@ constexpr double kSilence = 1.0;        // /clock or joint_states silent for thi
 constexpr double kOutboxTime = 1.0;     // the tick -> publisher FIFO holds this many seconds of ticks [s]
 constexpr double kPublishPoll = 0.1;    // the publisher thread looks at the stop flag this often [s]
 constexpr double kUnpublishedWarningPeriod = 1.0;  // at most one warning per this wall time [s]
+// Simulated time only: the longest a tick waits for the imu sample of its own time (then it goes
+// on with the newest, as on a robot).
+constexpr std::chrono::milliseconds kImuWaitWall{20};
 
 std::uint8_t toMsg(MotionState s) {
   switch (s) {
@@ -270,6 +275,7 @@ void GaitNode::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   d.sample.has_rate = msg->angular_velocity_covariance[0] != -1.0;
   d.seq = ++imu_seq_;
   imu_buffer_.write(d);
+  imu_last_ns_.store(static_cast<std::int64_t>(msg->header.stamp.toNSec()), std::memory_order_release);
 }
 
 void GaitNode::updateImuSubscription(bool enabled) {
@@ -595,6 +601,16 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   in.walk = !blending && (moving || in_place);
   // Balance feedback: the newest imu sample (if one came since the last tick) against the
   // engine's previous output; inactive (and the engine open loop, bit-identical) while off.
+  // In simulated time the tick at t waits (at most kImuWaitWall) for sim_node's imu sample stamped
+  // t, which sim_node publishes right after /clock t: the feedback then sees the state at t in
+  // every run (deterministic, and as walk_probe feeds it). Never in wall time (a robot), and not
+  // before the first sample.
+  if (sim_time_ && live.feedback.get().enabled && imu_last_ns_.load(std::memory_order_acquire) != 0) {
+    const auto deadline = std::chrono::steady_clock::now() + kImuWaitWall;
+    while (imu_last_ns_.load(std::memory_order_acquire) < static_cast<std::int64_t>(now.toNSec()) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
   bool fresh_imu = false;
   const ImuData& imu = imu_buffer_.read(&fresh_imu);
   in.feedback = feedback_.step(dt, fresh_imu && imu.seq != 0 ? &imu.sample : nullptr, last_out_);

@@ -88,6 +88,9 @@ class GaitNode {
     ImuSample sample{};
     std::uint64_t seq = 0;  ///< 0: none received yet
   };
+  /// Stamp of the newest imu sample [ns] (0: none yet), written after imu_buffer_: in simulated
+  /// time the tick at t waits for the sample stamped t (tick()).
+  std::atomic<std::int64_t> imu_last_ns_{0};
   /// The newest valid cmd_vel.
   struct Command {
     Eigen::Vector3d si = Eigen::Vector3d::Zero();  ///< linear.x, linear.y, angular.z [SI]

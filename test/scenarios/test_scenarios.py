@@ -286,15 +286,17 @@ class Backends(unittest.TestCase):
     def test_feedback_closes_the_loop_in_both_backends(self):
         """--feedback FILE (a feedback: map with enabled: true): gait_node gets it with the gait config
         and walk_probe --feedback in-process, so both backends walk closed loop: each moves away from
-        its own open-loop run (the ground truth differs by 2.4-3.2 cm), and they stay within 1 cm of
-        each other (the IMU reaches the feedback through sim_node's imu topic in one
-        and directly in the other; open loop they agree to 5e-6 m). Bad --feedback files: one line."""
+        its own open-loop run (the ground truth differs by 3 cm), and they agree as open loop does
+        (5e-6 m per tick): in simulated time gait_node's tick at t waits for sim_node's imu sample
+        stamped t, the sample walk_probe feeds. Through ROS twice: the same trajectory to the last
+        digit. Bad --feedback files: one line."""
         import csv
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_feedback_')
         scenario = os.path.join(HERE, 'push_forward.yaml')
         fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]
         paths = {}
-        for name, extra in (('ros_ol', []), ('ros_fb', fb), ('ip_ol', ['--in-process']), ('ip_fb', fb + ['--in-process'])):
+        for name, extra in (('ros_ol', []), ('ros_fb', fb), ('ros_fb2', fb), ('ip_ol', ['--in-process']),
+                            ('ip_fb', fb + ['--in-process'])):
             paths[name] = os.path.join(tmp, name + '.csv')
             p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
             self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
@@ -310,9 +312,9 @@ class Backends(unittest.TestCase):
         self.assertLess(d[('ros_ol', 'ip_ol')], 1e-4)
         self.assertGreater(d[('ros_ol', 'ros_fb')], 0.01)   # closed loop through ROS
         self.assertGreater(d[('ip_ol', 'ip_fb')], 0.01)     # closed loop in-process
-        # Closed loop through ROS is not bit-deterministic: whether a tick sees the newest imu sample
-        # depends on its arrival (measured 5.7-9.5 mm from in-process, 24-29 mm from open loop).
-        self.assertLess(d[('ros_fb', 'ip_fb')], 0.7 * min(d[('ros_ol', 'ros_fb')], d[('ip_ol', 'ip_fb')]))
+        self.assertLess(d[('ros_fb', 'ip_fb')], 1e-4)
+        with open(paths['ros_fb']) as f1, open(paths['ros_fb2']) as f2:
+            self.assertEqual(f1.read(), f2.read(), 'closed loop through ROS is not deterministic')
         for content, words in (({'C8': 0.1}, 'has no feedback: map'), ('[1, 2]', 'has no feedback: map')):
             bad = os.path.join(tmp, 'bad.yaml')
             with open(bad, 'w') as f:
