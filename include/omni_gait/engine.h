@@ -269,6 +269,12 @@ class GaitEngine {
   /// [1].
   double timeScale() const { return time_scale_; }
 
+  /// Ticks on which leg `side` (0 right, 1 left) was held within its joints' position limits in
+  /// leg space (keepLegWithinLimits), and the smallest part of the way from its halt pose to its
+  /// pattern it was allowed then [1] (1: never limited). For a log outside the tick.
+  std::uint64_t positionLimitedTicks(Side side) const { return position_limited_[static_cast<int>(side)]; }
+  double positionLimitReach(Side side) const { return position_limit_reach_[static_cast<int>(side)]; }
+
   /// The per-joint speed limit of the continuity guarantee in force now [rad/s].
   const JointSpeeds& speedLimit() const { return speed_limit_; }
 
@@ -428,10 +434,30 @@ class GaitEngine {
       // joint being clamped alone.
       double q[kJoints];
       flatten(out, q);
-      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes.
-      for (int i = 0; i < kJoints; ++i) {
+      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes. A leg joint
+      // that this would clamp (the common case: none) makes the limits act on its leg in leg space
+      // instead (keepLegWithinLimits), after which the clamp changes nothing but where a halt pose
+      // is itself beyond the limits.
+      bool leg_beyond = false;
+      for (int i = 0; i < 2 * LegJoints::kSize; ++i) {
+        const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
+        const double in = upper_[i] < lo ? upper_[i] : lo;
+        leg_beyond |= in != q[i];
+        q[i] = in;
+      }
+      for (int i = 2 * LegJoints::kSize; i < kJoints; ++i) {
         const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
         q[i] = upper_[i] < lo ? upper_[i] : lo;
+      }
+      if (leg_beyond) {
+        for (int s = 0; s < 2; ++s) keepLegWithinLimits(s, c, &out);
+        for (int s = 0; s < 2; ++s) {
+          for (int j = 0; j < LegJoints::kSize; ++j) {
+            const int i = s * LegJoints::kSize + j;
+            const double lo = out.legs[s][j] < lower_[i] ? lower_[i] : out.legs[s][j];
+            q[i] = upper_[i] < lo ? upper_[i] : lo;
+          }
+        }
       }
       // With feedback, and after it until the joints are back within the bound without it (a
       // joint whose own pattern does not move, such as an arm without swing, would otherwise stay
@@ -527,6 +553,52 @@ class GaitEngine {
   static constexpr Limb kLimbs[4] = {{0, LegJoints::kSize}, {LegJoints::kSize, LegJoints::kSize},
                                      {12, ArmJoints::kSize}, {12 + ArmJoints::kSize, ArmJoints::kSize}};
   static constexpr double kNoStep = 1e300;  ///< a limb that may not move at all (dt = 0)
+  static constexpr int kLimitHalvings = 16;  ///< bisection steps of keepLegWithinLimits()
+  /// True when every joint of leg `s` is within its position limits.
+  bool legWithinLimits(int s, const LegJoints& q) const {
+    bool in = true;
+    for (int j = 0; j < LegJoints::kSize; ++j) {
+      const int i = s * LegJoints::kSize + j;
+      in &= q[j] >= lower_[i] && q[j] <= upper_[i];
+    }
+    return in;
+  }
+
+  /// Position limits in leg space (beyond the paper): a leg whose joints would leave their
+  /// [lower, upper] moves along the straight line in leg space from its halt pose towards its
+  /// pattern only as far as every joint stays within its limits (bisection, kLimitHalvings
+  /// halvings: within 2^-kLimitHalvings of the line), so that the joints sent keep the Leg
+  /// Interface's relations, eqs. (1)-(9): the knee of the extension, the sole's orientation of the
+  /// foot angles (a clamped knee alone would tilt the sole and pull the foot back). leg_params
+  /// says where the leg went. A halt pose itself outside the limits (ValidConfig refuses none of
+  /// these) leaves the leg to the per-joint clamp, as before. Real-time: at most kLimitHalvings + 1
+  /// Leg Interface evaluations, only on a tick where a limit acts.
+  void keepLegWithinLimits(int s, const GaitConfig& c, GaitOutput* out) {
+    if (legWithinLimits(s, out->legs[s])) return;
+    const LegParams halt = haltPosition(c, legSign(static_cast<Side>(s)));
+    if (!legWithinLimits(s, legInterface(halt, options_.geometry))) return;
+    const LegParams want = out->leg_params[s];
+    auto along = [&](double f) {
+      LegParams p;
+      p.eta = halt.eta + f * (want.eta - halt.eta);
+      p.leg_roll = halt.leg_roll + f * (want.leg_roll - halt.leg_roll);
+      p.leg_pitch = halt.leg_pitch + f * (want.leg_pitch - halt.leg_pitch);
+      p.leg_yaw = halt.leg_yaw + f * (want.leg_yaw - halt.leg_yaw);
+      p.foot_roll = halt.foot_roll + f * (want.foot_roll - halt.foot_roll);
+      p.foot_pitch = halt.foot_pitch + f * (want.foot_pitch - halt.foot_pitch);
+      return p;
+    };
+    double lo = 0.0, hi = 1.0;  // within the limits at lo, beyond them at hi
+    for (int k = 0; k < kLimitHalvings; ++k) {
+      const double mid = 0.5 * (lo + hi);
+      (legWithinLimits(s, legInterface(along(mid), options_.geometry)) ? lo : hi) = mid;
+    }
+    out->leg_params[s] = along(lo);
+    out->legs[s] = legInterface(out->leg_params[s], options_.geometry);
+    ++position_limited_[s];
+    position_limit_reach_[s] = std::fmin(position_limit_reach_[s], lo);
+  }
+
   static void flatten(const GaitOutput& o, double* q) {
     for (int s = 0; s < 2; ++s) {
       for (int j = 0; j < LegJoints::kSize; ++j) q[s * LegJoints::kSize + j] = o.legs[s][j];
@@ -585,6 +657,10 @@ class GaitEngine {
   bool feedback_on_ = false;       // an active correction this tick
   bool feedback_tail_ = false;     // joints still returning from a correction
   std::uint64_t rejected_feedback_ = 0;
+  // Position limits in leg space (keepLegWithinLimits): ticks per leg where they acted, and the
+  // smallest part of the way from the halt pose to the pattern a leg was allowed [1].
+  std::array<std::uint64_t, 2> position_limited_{};
+  std::array<double, 2> position_limit_reach_{1.0, 1.0};
 };
 
 }  // namespace omni_gait

@@ -1,5 +1,7 @@
 #include "node/gait_node.h"
 
+#include <chrono>
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -24,6 +26,9 @@ constexpr double kSilence = 1.0;        // /clock or joint_states silent for thi
 constexpr double kOutboxTime = 1.0;     // the tick -> publisher FIFO holds this many seconds of ticks [s]
 constexpr double kPublishPoll = 0.1;    // the publisher thread looks at the stop flag this often [s]
 constexpr double kUnpublishedWarningPeriod = 1.0;  // at most one warning per this wall time [s]
+// Simulated time only: the longest a tick waits for the imu sample of its own time (then it goes
+// on with the newest, as on a robot).
+constexpr std::chrono::milliseconds kImuWaitWall{20};
 
 std::uint8_t toMsg(MotionState s) {
   switch (s) {
@@ -136,15 +141,10 @@ bool GaitNode::init(std::string* error) {
   else if (n_defaulted > 0)
     ROS_INFO("gait_node: not set under %s, the defaults are used (and published): %s", pnh_.getNamespace().c_str(),
              defaulted.c_str());
-  const char* axes[3] = {"max_velocity/x", "max_velocity/y", "max_velocity/phi"};
-  for (int i = 0; i < 3; ++i)
-    if (!pnh_.hasParam(axes[i])) pnh_.setParam(axes[i], params_.node.max_velocity[i]);
-  if (!pnh_.hasParam("rate")) pnh_.setParam("rate", params_.node.rate);
-  if (!pnh_.hasParam("cmd_timeout")) pnh_.setParam("cmd_timeout", params_.node.cmd_timeout);
-  if (!pnh_.hasParam("max_command_ratio")) pnh_.setParam("max_command_ratio", params_.node.max_command_ratio);
-  // The balance feedback's parameters too (off and all gains 0 unless set).
+  // The other published parameters too: the node's live ones and ~rate (node_param_table.h), the
+  // balance feedback's (off and all gains 0 unless set).
   for (const std::string& name : missingParams(ns))
-    if (name.compare(0, 9, "feedback/") == 0) {
+    if (!findGaitParam(name)) {
       if (publishedParamIsBool(name)) pnh_.setParam(name, publishedParamValue(params_, name) != 0.0);
       else pnh_.setParam(name, publishedParamValue(params_, name));
     }
@@ -275,6 +275,7 @@ void GaitNode::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
   d.sample.has_rate = msg->angular_velocity_covariance[0] != -1.0;
   d.seq = ++imu_seq_;
   imu_buffer_.write(d);
+  imu_last_ns_.store(static_cast<std::int64_t>(msg->header.stamp.toNSec()), std::memory_order_release);
 }
 
 void GaitNode::updateImuSubscription(bool enabled) {
@@ -411,9 +412,7 @@ void GaitNode::pollParams() {
 
   ROS_INFO("gait_node: parameters updated: %s", describeChanges(params_, candidate).c_str());
   params_.gait = candidate.gait;
-  params_.node.max_velocity = candidate.node.max_velocity;
-  params_.node.cmd_timeout = candidate.node.cmd_timeout;
-  params_.node.max_command_ratio = candidate.node.max_command_ratio;
+  takeLiveSettings(candidate.node, &params_.node);  // max_velocity/*, cmd_timeout, max_command_ratio
   params_.feedback = candidate.feedback;
   ValidFeedbackConfig valid_feedback;
   ValidFeedbackConfig::make(params_.feedback, &valid_feedback, nullptr);  // readParams validated it
@@ -602,11 +601,23 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   in.walk = !blending && (moving || in_place);
   // Balance feedback: the newest imu sample (if one came since the last tick) against the
   // engine's previous output; inactive (and the engine open loop, bit-identical) while off.
+  // In simulated time the tick at t waits (at most kImuWaitWall) for sim_node's imu sample stamped
+  // t, which sim_node publishes right after /clock t: the feedback then sees the state at t in
+  // every run (deterministic, and as walk_probe feeds it). Never in wall time (a robot), and not
+  // before the first sample.
+  if (sim_time_ && live.feedback.get().enabled && imu_last_ns_.load(std::memory_order_acquire) != 0) {
+    const auto deadline = std::chrono::steady_clock::now() + kImuWaitWall;
+    while (imu_last_ns_.load(std::memory_order_acquire) < static_cast<std::int64_t>(now.toNSec()) &&
+           std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::microseconds(20));
+  }
   bool fresh_imu = false;
   const ImuData& imu = imu_buffer_.read(&fresh_imu);
   in.feedback = feedback_.step(dt, fresh_imu && imu.seq != 0 ? &imu.sample : nullptr, last_out_);
   const GaitOutput out = engine_->step(dt, in);
   last_out_ = out;
+  position_limited_[0].store(engine_->positionLimitedTicks(Side::kRight), std::memory_order_relaxed);
+  position_limited_[1].store(engine_->positionLimitedTicks(Side::kLeft), std::memory_order_relaxed);
 
   // This tick's messages go into the next free slot of the FIFO to the publisher thread; when
   // none is free they are filled all the same (into overflow_, discarded) and counted.
@@ -697,6 +708,19 @@ void GaitNode::publishLoop() {
     reported = lost;
     last_warning = t;
   };
+  bool limits_said[2] = {false, false};
+  // Says once per leg when the position limits first held it in leg space (the engine moves the
+  // leg from its halt pose only as far as its joints' limits allow, instead of clamping a joint).
+  auto limits = [&]() {
+    for (int s = 0; s < 2; ++s) {
+      if (limits_said[s] || position_limited_[s].load(std::memory_order_relaxed) == 0) continue;
+      ROS_WARN("gait_node: the %s leg reaches its joints' position limits (robot_description): the gait holds it "
+               "within them in leg space, moving it from the halt pose only as far as they allow (a smaller step "
+               "or a halt pose further from the limits walks the full pattern)",
+               s == 0 ? "right" : "left");
+      limits_said[s] = true;
+    }
+  };
   for (;;) {
     // The flag first: whatever the control thread pushed before it ended is published below.
     const bool stopping = publish_stop_.load(std::memory_order_acquire);
@@ -708,6 +732,7 @@ void GaitNode::publishLoop() {
       report(false);  // here too: a publisher thread that falls behind may never see outbox_ empty
     }
     report(stopping);
+    limits();
     if (stopping) return;
     outbox_wakeup_.wait(kPublishPoll);  // rung by every tick; the time-out only bounds a stop's wait
   }

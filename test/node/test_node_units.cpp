@@ -1,6 +1,7 @@
 // Unit tests of the gait node's loaders and buffer (no ROS master needed): URDF joints, limits
 // and geometry; bad URDFs; rosparam parsing and validation; cmd_vel screening; RealtimeBuffer.
-// The same binary holds test_odometry.cpp (Odometry) and test_handoff.cpp (SpscQueue, Wakeup).
+// The same binary holds test_node_param_table.cpp (NodeParamTable), test_odometry.cpp (Odometry)
+// and test_handoff.cpp (SpscQueue, Wakeup).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -176,7 +177,7 @@ TEST(UrdfRobot, BadInputsGiveOneLine) {
 }
 
 TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
-  // nodeParamKeys() (yaml_config.h) is what a gait config file may hold for the node; the node
+  // nodeParamKeys() (node/node_param_table.h) is what a gait config file may hold for the node; the node
   // must know each (none reported unknown) and only those (another is).
   const std::map<std::string, std::function<void(XmlRpc::XmlRpcValue&)>> sample{
       {"rate", [](XmlRpc::XmlRpcValue& v) { v = 50.0; }},
