@@ -29,6 +29,7 @@
 #include <cstring>
 
 #include "node/gait_node.h"
+#include "node/node_param_table.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gait_node");
@@ -37,8 +38,11 @@ int main(int argc, char** argv) {
   // thread, so none of them holds a roscpp lock the control thread waits for while preempted
   // (priority inversion), and the published targets do not wait behind ordinary processes.
   // The parameter thread drops back to SCHED_OTHER. Read before the first NodeHandle starts ROS.
+  // Within the table's range (node_param_table.h; outside it the node refuses it in init() with
+  // its one FATAL line) and above 1, so that roscpp's threads get a SCHED_FIFO priority of >= 1.
+  const omni_gait::ParamRange& range = omni_gait::node::findNodeParam("realtime_priority")->range;
   int priority = 0;
-  if (ros::param::get("~realtime_priority", priority) && priority > 1 && priority <= 99) {
+  if (ros::param::get("~realtime_priority", priority) && priority > 1 && priority <= range.hi) {
     sched_param sp{};
     sp.sched_priority = priority - 1;
     const int rc = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
