@@ -28,7 +28,7 @@ constexpr double kPublishPoll = 0.1;    // the publisher thread looks at the sto
 constexpr double kUnpublishedWarningPeriod = 1.0;  // at most one warning per this wall time [s]
 // Simulated time only: the longest a tick waits for the imu sample of its own time (then it goes
 // on with the newest, as on a robot).
-constexpr std::chrono::milliseconds kImuWaitWall{20};
+constexpr std::chrono::milliseconds kImuWaitWall{100};
 
 std::uint8_t toMsg(MotionState s) {
   switch (s) {
