@@ -434,30 +434,20 @@ class GaitEngine {
       // joint being clamped alone.
       double q[kJoints];
       flatten(out, q);
-      // std::min(std::max(q, lower), upper) as values, which the compiler vectorizes. A leg joint
-      // that this would clamp (the common case: none) makes the limits act on its leg in leg space
+      // Each joint within its position limits (clamped()). A leg joint that this would clamp (the common case: none) makes the limits act on its leg in leg space
       // instead (keepLegWithinLimits), after which the clamp changes nothing but where a halt pose
       // is itself beyond the limits.
       bool leg_beyond = false;
       for (int i = 0; i < 2 * LegJoints::kSize; ++i) {
-        const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
-        const double in = upper_[i] < lo ? upper_[i] : lo;
+        const double in = clamped(i, q[i]);
         leg_beyond |= in != q[i];
         q[i] = in;
       }
-      for (int i = 2 * LegJoints::kSize; i < kJoints; ++i) {
-        const double lo = q[i] < lower_[i] ? lower_[i] : q[i];
-        q[i] = upper_[i] < lo ? upper_[i] : lo;
-      }
+      for (int i = 2 * LegJoints::kSize; i < kJoints; ++i) q[i] = clamped(i, q[i]);
       if (leg_beyond) {
         for (int s = 0; s < 2; ++s) keepLegWithinLimits(s, c, &out);
-        for (int s = 0; s < 2; ++s) {
-          for (int j = 0; j < LegJoints::kSize; ++j) {
-            const int i = s * LegJoints::kSize + j;
-            const double lo = out.legs[s][j] < lower_[i] ? lower_[i] : out.legs[s][j];
-            q[i] = upper_[i] < lo ? upper_[i] : lo;
-          }
-        }
+        for (int s = 0; s < 2; ++s)
+          for (int j = 0; j < LegJoints::kSize; ++j) q[s * LegJoints::kSize + j] = clamped(s * LegJoints::kSize + j, out.legs[s][j]);
       }
       // With feedback, and after it until the joints are back within the bound without it (a
       // joint whose own pattern does not move, such as an arm without swing, would otherwise stay
@@ -554,6 +544,12 @@ class GaitEngine {
                                      {12, ArmJoints::kSize}, {12 + ArmJoints::kSize, ArmJoints::kSize}};
   static constexpr double kNoStep = 1e300;  ///< a limb that may not move at all (dt = 0)
   static constexpr int kLimitHalvings = 16;  ///< bisection steps of keepLegWithinLimits()
+  /// `v` within joint i's (flatten() order) position limits: std::min(std::max(v, lower), upper)
+  /// as values, which the compiler vectorizes in a loop.
+  double clamped(int i, double v) const {
+    const double lo = v < lower_[i] ? lower_[i] : v;
+    return upper_[i] < lo ? upper_[i] : lo;
+  }
   /// True when every joint of leg `s` is within its position limits.
   bool legWithinLimits(int s, const LegJoints& q) const {
     bool in = true;
