@@ -39,8 +39,8 @@ from .in_process import run_in_process
 from .report import write_results
 from .robot import Robot, package_dir
 from .ros_backend import BAG_TOPICS
-from .scenario import (PROG, ScenarioError, check_gait_config, check_simulation, fall_criteria, load_scenario,
-                       write_merged_configs)
+from .scenario import (PROG, ScenarioError, check_gait_config, check_simulation, fall_criteria, load_feedback_map,
+                       load_scenario, write_merged_configs)
 
 
 def main(argv):
@@ -99,12 +99,7 @@ def main(argv):
         if args.feedback:
             if args.attach:
                 raise ScenarioError('--feedback: not possible with --attach (the nodes are already running)')
-            if not os.path.lexists(args.feedback):
-                raise ScenarioError('--feedback: no such file %s' % args.feedback)
-            fb = read_yaml(args.feedback, '--feedback %s' % args.feedback)
-            if not isinstance(fb, dict) or not isinstance(fb.get('feedback'), dict):
-                raise ScenarioError('--feedback: %s has no feedback: map (see config/feedback.yaml)' % args.feedback)
-            s['feedback'] = fb['feedback']   # over the gait config's own, in both backends
+            s['feedback'] = load_feedback_map(args.feedback, '--feedback')   # over the gait config's own, in both backends
         if args.bag and args.in_process:
             raise ScenarioError('--bag records the ROS topics: not with --in-process')
         robot.info()   # the robot layer's reading of the robot (check_robot): refused now, not in a node

@@ -204,6 +204,24 @@ def tick_of(t):
 
 
 
+def load_feedback_map(path, label):
+    """The feedback: map of file `path` (run_scenario --feedback, tune_gait's feedback:); one
+    ScenarioError naming `label` and the file when it is missing, unreadable or has no such map."""
+    if not os.path.lexists(path):
+        raise ScenarioError('%s: no such file %s' % (label, path))
+    fb = read_yaml(path, '%s %s' % (label, path))
+    if not isinstance(fb, dict) or not isinstance(fb.get('feedback'), dict):
+        raise ScenarioError('%s: %s has no feedback: map (see config/feedback.yaml)' % (label, path))
+    return fb['feedback']
+
+
+def feedback_on(gait):
+    """Whether gait config `gait` (a dict) switches the balance feedback on, as gait_node reads
+    ~feedback/enabled: true (or 1)."""
+    fb = gait.get('feedback')
+    return isinstance(fb, dict) and fb.get('enabled') == 1
+
+
 def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
     """Writes the servo file (the robot's, config/servo.yaml by default, with the scenario's servo
     overrides), the gait config (gait_config with the scenario's gait_params) and the simulator
@@ -314,8 +332,7 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot, trace, json_path)
             '--rate', str(1.0 / DT), '--trace', trace, '--json', json_path]
     if robot.description:
         args += ['--robot', robot.description]
-    fb = gait.get('feedback')
-    if isinstance(fb, dict) and fb.get('enabled') == 1:   # true (or 1): closed loop, as gait_node with this config
+    if feedback_on(gait):   # closed loop, as gait_node with this config
         args += ['--feedback', gait_path]
     segs = []
     if bounds and bounds[0] > 0:

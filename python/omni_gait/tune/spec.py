@@ -9,7 +9,8 @@ Spec (YAML; relative paths are relative to the spec file):
     storage: tune.db                     # SQLite file, or a database URL (sqlite:///F, postgresql://...)
     start_config: ../config/nimbro_op_sim.yaml
     feedback: ../config/feedback_sagittal.yaml   # optional: every trial closed loop with this feedback: map
-                                         #   (as run_scenario --feedback; the gains are not searched)
+                                         #   (as run_scenario --feedback); its parameters can then be
+                                         #   searched as feedback/<action>/<gain>, feedback/<global>
     parameters:                          # the search space: any of C1-C27, Ct0, Ct1, nominal_period,
       C17: {low: 0.03, high: 0.05}       #   max_velocity/x, max_velocity/y, max_velocity/phi;
       C25: {low: 0.06, high: 0.1, why: "..."}   # optional log: true, step: S, why (into the output)
@@ -60,7 +61,8 @@ import subprocess
 from ..files import ScenarioError, check_output_dir, check_output_file
 from ..files import read_yaml as _read_yaml
 from ..robot import Robot, package_dir
-from ..scenario import check_gait_config, check_simulation, fall_criteria, find_tool, load_scenario, servo_keys
+from ..scenario import (check_gait_config, check_simulation, fall_criteria, feedback_on, find_tool,
+                        load_feedback_map, load_scenario, servo_keys)
 
 PROG = 'tune_gait'
 MAXV_KEYS = ('max_velocity/x', 'max_velocity/y', 'max_velocity/phi')
@@ -170,12 +172,10 @@ def load_spec(path, overrides):
     s['feedback'] = None
     if raw.get('feedback') is not None:   # closed loop: the map goes into every trial's config
         s['feedback'] = _path(base, raw['feedback'], 'feedback')
-        if not os.path.lexists(s['feedback']):
-            raise SpecError('feedback: no such file %s' % s['feedback'])
-        fb = read_yaml(s['feedback'], 'feedback %s' % s['feedback'])
-        if not isinstance(fb, dict) or not isinstance(fb.get('feedback'), dict):
-            raise SpecError('feedback: %s has no feedback: map (see config/feedback.yaml)' % s['feedback'])
-        start['feedback'] = fb['feedback']
+        try:
+            start['feedback'] = load_feedback_map(s['feedback'], 'feedback')
+        except ScenarioError as e:
+            raise SpecError(str(e))
     # The robot: the spec's urdf, robot, servo_config (relative to the spec), the command line's on top.
     files = {}
     for key, opt in (('urdf', 'urdf'), ('robot', 'robot'), ('servo_config', 'servo_config')):
@@ -201,7 +201,7 @@ def load_spec(path, overrides):
         if name not in ranges and name not in MAXV_KEYS and name not in fb_ranges:
             raise SpecError('%s: unknown parameter (known: C1-C27, Ct0, Ct1, nominal_period, %s, '
                             'feedback/<action>/<gain>, feedback/<global>)' % (w, ', '.join(MAXV_KEYS)))
-        if name in fb_ranges and (start.get('feedback') or {}).get('enabled') != 1:
+        if name in fb_ranges and not feedback_on(start):
             raise SpecError('%s: a feedback parameter is searched with the feedback off: give feedback: FILE '
                             '(a feedback: map with enabled: true, config/feedback_sagittal.yaml)' % w)
         if not isinstance(b, dict):
