@@ -37,14 +37,13 @@ def load_tune():
     """tune_gait's functions used here, from the package omni_gait.tune."""
     import types
     from omni_gait.tune import spec, study
-    return types.SimpleNamespace(load_spec=spec.load_spec, open_study=study.open_study, start_values=study.start_values)
+    return types.SimpleNamespace(load_spec=spec.load_spec, no_overrides=spec.no_overrides, open_study=study.open_study,
+                                 start_values=study.start_values)
 
 
 def queue(tg, spec_path, storage, rows):
     """A new study in `storage` holding the start config and `rows` (parameter dicts), in order."""
-    ns = argparse.Namespace(storage=storage, trials=None, workers=None, output=None, verify='none', urdf=None,
-                            robot=None, servo_config=None, early_stop=None)
-    spec = tg.load_spec(spec_path, ns)
+    spec = tg.load_spec(spec_path, tg.no_overrides(storage=storage, verify='none'))
     study = tg.open_study(spec, create=True)
     study.enqueue_trial(tg.start_values(spec), user_attrs={'start_config': True})
     for p in rows:
@@ -66,9 +65,7 @@ def main(argv):
     optuna.logging.set_verbosity(optuna.logging.WARNING)
     with open(args.trials_csv) as f:
         table = list(csv.DictReader(f))
-    ns = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify='none', urdf=None,
-                            robot=None, servo_config=None, early_stop=None)
-    names = list(tg.load_spec(args.spec, ns)['parameters'])
+    names = list(tg.load_spec(args.spec, tg.no_overrides(verify='none'))['parameters'])
     rows = []
     for r in table:
         if r.get('start_config') == 'True' or r['number'] == '0':

@@ -183,7 +183,6 @@ class Search(unittest.TestCase):
         scored again in full (evaluate() without early stop): the completed ones get the same score to
         the last bit, each stopped one fell while a trial without a fall was done, or scores below the
         best, and the chosen best is the best of the full scores."""
-        import argparse
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_early_')
         left = write(os.path.join(tmp, 'left.yaml'), {
             'duration': 4.0, 'commands': [{'at': 0.0, 'walk_in_place': True}, {'at': 1.5, 'vy': 0.1}]})
@@ -196,8 +195,7 @@ class Search(unittest.TestCase):
         print(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
         tune = load_tune()
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None, early_stop=None)
+        none = tune.no_overrides()
         spec = tune.load_spec(spec_path, none)
         self.assertTrue(spec['early_stop'])
         trials = study_trials(os.path.join(tmp, 'early.db'), 'early')
@@ -402,7 +400,6 @@ class Spec(unittest.TestCase):
     def test_searched_max_velocity_starts_from_the_robot_without_one_in_the_start_config(self):
         """A max_velocity axis searched while the start config has none starts at the robot's own
         (its description's, else gait_node's defaults); was: an AttributeError traceback."""
-        import argparse
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_maxv_')
         with open(START) as f:
@@ -410,8 +407,7 @@ class Spec(unittest.TestCase):
         cfg.pop('max_velocity', None)
         start = write(os.path.join(tmp, 'start.yaml'), cfg)
         d = dict(GOOD, start_config=start, parameters={'max_velocity/x': {'low': 0.1, 'high': 0.5}})
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None, early_stop=None)
+        none = tune.no_overrides()
         spec = tune.load_spec(write(os.path.join(tmp, 'spec.yaml'), d), none)
         self.assertEqual(tune.start_values(spec), {'max_velocity/x': spec['base_robot'].max_velocity()['x']})
         self.assertGreater(spec['base_robot'].max_velocity()['x'], 0.1)
@@ -420,14 +416,12 @@ class Spec(unittest.TestCase):
         """feedback: FILE puts its feedback: map into every trial's config (closed loop in-process,
         as run_scenario --feedback): the same parameters score otherwise than open loop; a file
         without the map or with a value the feedback refuses is one error before anything runs."""
-        import argparse
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_fb_')
         push = write(os.path.join(tmp, 'push.yaml'), {
             'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
             'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None, early_stop=None)
+        none = tune.no_overrides()
         d = dict(GOOD, scenarios=[{'file': push}])
         open_loop = tune.load_spec(write(os.path.join(tmp, 'ol.yaml'), d), none)
         closed = tune.load_spec(write(os.path.join(tmp, 'fb.yaml'), dict(
@@ -451,14 +445,12 @@ class Spec(unittest.TestCase):
         """parameters feedback/<action>/<gain> (ranges from gait_pattern --feedback-param-ranges): each
         trial's value goes into its config's feedback map and changes the closed-loop score; searched
         with the feedback off, or outside its range: one error naming the parameter."""
-        import argparse
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_gains_')
         push = write(os.path.join(tmp, 'push.yaml'), {
             'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
             'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None, early_stop=None)
+        none = tune.no_overrides()
         fb = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
         gains = {'feedback/hip_pitch/kp': {'low': 0.0, 'high': 1.0}, 'feedback/learn_strides': {'low': 5.0, 'high': 40.0}}
         d = dict(GOOD, scenarios=[{'file': push}], feedback=fb, parameters=gains)
@@ -519,8 +511,7 @@ class Spec(unittest.TestCase):
                  robot=os.path.relpath(os.path.join(PKG, 'urdf', 'kidsize.yaml'), tmp),
                  servo_config=os.path.relpath(os.path.join(PKG, 'config', 'kidsize_servo.yaml'), tmp))
         path = write(os.path.join(tmp, 'spec.yaml'), s)
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None)
+        none = tune.no_overrides()
         spec = tune.load_spec(path, none)
         r = spec['base_robot']
         self.assertEqual(r.urdf, os.path.join(PKG, 'urdf', 'kidsize.urdf'))
@@ -610,7 +601,6 @@ class Spec(unittest.TestCase):
         """min_max_velocity: the best trial without a fall whose calibrated speeds reach it, a header
         line naming the top score it passed over; the best without a fall when none reaches it;
         a bad value or an axis that is not calibrated is one error."""
-        import argparse
         import optuna
         optuna.logging.set_verbosity(optuna.logging.WARNING)
         tune = load_tune()
@@ -635,8 +625,7 @@ class Spec(unittest.TestCase):
         self.assertIn('no trial without a fall reaches it', tune.best_note(spec, study, best))
 
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_mmv_')
-        none = argparse.Namespace(storage=None, trials=None, workers=None, output=None, verify=None, urdf=None,
-                                  robot=None, servo_config=None)
+        none = tune.no_overrides()
         for extra, msg in (({'min_max_velocity': {'y': 0.1}}, 'min_max_velocity.y: not a calibrated axis'),
                            ({'min_max_velocity': {'x': -1}}, 'min_max_velocity.x'),
                            ({'min_max_velocity': [0.25]}, 'min_max_velocity: expected a mapping')):

@@ -52,6 +52,7 @@ Checked before the study is opened (load_spec; a bad spec: one line naming the f
 the output folder and an SQLite storage file can be written; every scenario's servo and world values
 pass the simulator's own validation (walk_probe --check, with the start config).
 """
+import argparse
 import csv
 import hashlib
 import math
@@ -138,6 +139,18 @@ def read_yaml(path, label):
         return _read_yaml(path, label)
     except ScenarioError as e:
         raise SpecError(str(e))
+
+
+# The command-line options load_spec() reads (tune_gait's --storage, --trials, ...; None: the spec's).
+OVERRIDE_KEYS = ('storage', 'trials', 'workers', 'output', 'verify', 'urdf', 'robot', 'servo_config', 'early_stop')
+
+
+def no_overrides(**given):
+    """load_spec()'s `overrides` without a command line: none but `given` (tests, benchmarks)."""
+    unknown = set(given) - set(OVERRIDE_KEYS)
+    if unknown:
+        raise ValueError('not an override of load_spec: %s' % ', '.join(sorted(unknown)))
+    return argparse.Namespace(**dict({k: None for k in OVERRIDE_KEYS}, **given))
 
 
 def load_spec(path, overrides):
