@@ -181,7 +181,7 @@ def evaluate(spec, params, backend=None, nominal_only=False, stop=None):
     """Runs a trial: (score, {scenario name: metrics}). Raises TrialFailed with a reason.
     nominal_only: the nominal robot alone (verify: the randomized robots were scored in-process).
     stop (early stop): called as stop(bound, fallen, calibrated, runs) after the calibration and after
-    each scenario run but the last, with score_bound(), what the trial fell in so far (fallen_in's names), the
+    each scenario run but the last, with score_bound(), what the trial fell in so far (fallen_in()), the
     calibrated speeds and the number of runs so far; it raises to end the trial there."""
     backend = backend or spec['backend']
     tmp = tempfile.mkdtemp(prefix='omni_gait_trial_')
@@ -195,11 +195,12 @@ def evaluate(spec, params, backend=None, nominal_only=False, stop=None):
             raise TrialFailed('invalid parameter combination: %s' % err)
         calibrated, cal_terms = calibrate(spec, cfg, cfg_path, backend, tmp)
         robots = [nominal_robot()] if nominal_only else draw_robots(spec, params)
-        fallen = ['calibration of max_velocity/%s' % a for a, v in calibrated.items() if v is None]
+        per, robot_scores, robots_out = {}, [], []
+        if calibrated:
+            per['_calibration'] = calibrated
         partial, runs = [], len(cal_terms)
         if stop is not None and cal_terms:
-            stop(score_bound(spec, robots, partial, cal_terms), fallen, calibrated, runs)
-        per, robot_scores, robots_out = {}, [], []
+            stop(score_bound(spec, robots, partial, cal_terms), fallen_in(per), calibrated, runs)
         last = len(cal_terms) + len(robots) * len(spec['scenarios'])   # a trial's runs
         for robot in robots:
             files = robot_urdf(spec, robot, tmp)
@@ -217,15 +218,12 @@ def evaluate(spec, params, backend=None, nominal_only=False, stop=None):
                 runs += 1
                 if stop is not None and runs < last:   # after the last run: the score itself
                     partial[-1] = (total, wsum)
-                    if rep['fell']:
-                        fallen.append(e['name'] if nominal else 'randomized %s' % robot['name'])
-                    stop(score_bound(spec, robots, partial, cal_terms), fallen, calibrated, runs)
+                    so_far = dict(per, _robots=robots_out + [{'name': robot['name'], 'fell': fell}])
+                    stop(score_bound(spec, robots, partial, cal_terms), fallen_in(so_far), calibrated, runs)
             robot_scores.append(total / wsum)
             robots_out.append({'name': robot['name'], 'score': total / wsum, 'fell': fell,
                                'servo': robot['servo'], 'servo_scale': robot['servo_scale'], 'sim': robot['sim'],
                                'voltage': robot.get('voltage'), 'urdf_edit': robot['urdf_edit']})
-        if calibrated:
-            per['_calibration'] = calibrated
         if spec['randomize']:
             per['_robots'] = robots_out
         return combine(robot_scores, spec['randomize']), per
