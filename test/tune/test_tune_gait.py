@@ -191,13 +191,20 @@ class Search(unittest.TestCase):
             'parameters': {'C8': {'low': 0.04, 'high': 0.3}},
             'scenarios': [{'file': scenario(tmp, 4.0)}, {'file': left}], 'trials': 12, 'workers': 1, 'seed': 3,
             'verify': 'none', 'output': 'out', 'early_stop': True})
+        tune = load_tune()
+        spec = tune.load_spec(spec_path, tune.no_overrides())
+        self.assertTrue(spec['early_stop'])
+        # The trials' parameters queued in this order (a worker's sampler is seeded with its pid, so
+        # sampled ones would differ from run to run): the start config (C8 0.3, falls), then step
+        # heights that walk (0.04-0.13) and that fall (0.14-0.3 but about 0.2) mixed, so that trials
+        # run after one without a fall is done.
+        study = tune.open_study(spec, create=True)
+        study.enqueue_trial(tune.start_values(spec), user_attrs={'start_config': True})
+        for c8 in (0.08, 0.27, 0.05, 0.25, 0.11, 0.29, 0.06, 0.16, 0.13, 0.28, 0.09):
+            study.enqueue_trial({'C8': c8})
         p, wall = run(spec_path)
         print(p.stdout)
         self.assertEqual(p.returncode, 0, p.stderr)
-        tune = load_tune()
-        none = tune.no_overrides()
-        spec = tune.load_spec(spec_path, none)
-        self.assertTrue(spec['early_stop'])
         trials = study_trials(os.path.join(tmp, 'early.db'), 'early')
         self.assertEqual(len(trials), 12)
         states = [t.state.name for t in trials]
