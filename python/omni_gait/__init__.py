@@ -5,14 +5,15 @@
     out = eng.step(0.01, [1.0, 0.0, 0.0], walk=True)   # numpy arrays: out["legs"], out["targets"], ...
 
 GaitEngine and Simulator are the C++ classes of gait_pattern, walk_probe and sim_node (a pybind11
-binding, the extension module omni_gait._omni_gait), so their numbers are the tools' bit for bit.
+binding, the extension module omni_gait._omni_gait), so their numbers are the tools' bit for bit;
+walk_probe(args) is the walk_probe command line's run in this process (trace and report returned).
 `share(path)` finds a file of the package (config/, urdf/) in the source tree or the install space.
 """
 import os
 
-from ._omni_gait import GaitEngine, Simulator  # noqa: F401
+from ._omni_gait import GaitEngine, Simulator, walk_probe  # noqa: F401
 
-__all__ = ['GaitEngine', 'Simulator', 'share']
+__all__ = ['GaitEngine', 'Simulator', 'walk_probe', 'share']
 
 
 def share(*parts):

@@ -28,7 +28,8 @@ import yaml
 
 from .files import ScenarioError, _map, _num, _vec, read_yaml
 from .robot import as_robot
-from .tools import find_tool, find_walk_probe
+from . import _omni_gait
+from .tools import find_tool
 
 DT = 0.01           # control period [s] (sim_node ~control_period, gait_node ~rate 100 Hz)
 SETTLE = 1.5        # [s] a segment's "steady" mean velocity: whole strides (gait phase wraps), after SETTLE s
@@ -42,18 +43,12 @@ _servo_keys = None
 
 
 def servo_keys():
-    """The servo parameters the simulator accepts (`walk_probe --servo-keys`, the simulator's own
+    """The servo parameters the simulator accepts (walk_probe's `--servo-keys`, the simulator's own
     list, servoScalarKeys() in src/sim/sim_config.cpp)."""
     global _servo_keys
     if _servo_keys is None:
-        try:
-            p = subprocess.run([find_walk_probe(), '--servo-keys'], stdout=subprocess.PIPE,
-                               stderr=subprocess.PIPE, universal_newlines=True, start_new_session=True)
-        except (RuntimeError, OSError) as e:
-            raise ScenarioError('servo: cannot ask the simulator for its servo parameters: %s' % e)
-        if p.returncode != 0:
-            raise ScenarioError('servo: walk_probe --servo-keys failed: %s' % (p.stderr.strip() or p.returncode))
-        _servo_keys = tuple(l.strip() for l in p.stdout.splitlines() if l.strip())
+        out = _omni_gait.walk_probe(['--servo-keys'])['stdout']
+        _servo_keys = tuple(l.strip() for l in out.splitlines() if l.strip())
     return _servo_keys
 
 
@@ -290,31 +285,29 @@ def check_gait_config(path):
 def check_simulation(s, pkg, robot, gait_config):
     """None when the simulator accepts what this scenario would start it with (the gait config with
     the scenario's gait_params, config/sim.yaml, the robot's servo file with the scenario's servo
-    overrides and preset, the obstacles, the pushes): `walk_probe --check` with the arguments of
-    the in-process run, which loads them as a run does and builds the simulator
+    overrides and preset, the obstacles, the pushes): walk_probe's `--check` (through the binding)
+    with the arguments of the in-process run, which loads them as a run does and builds the simulator
     (omni_gait_sim::Simulator::create validates them with the simulator's own ranges). Else its
     one error line."""
     robot = as_robot(robot, pkg)
     tmp = tempfile.mkdtemp(prefix='omni_gait_check_')
     try:
         servo_path, gait_path, sim_path = write_merged_configs(tmp, pkg, s, gait_config, robot)
-        args = probe_arguments(s, gait_path, servo_path, sim_path, robot, os.path.join(tmp, 'trace.csv'),
-                               os.path.join(tmp, 'probe.json'))
-        p = subprocess.run([find_walk_probe(), '--check'] + args, stdout=subprocess.DEVNULL,
-                           stderr=subprocess.PIPE, universal_newlines=True, start_new_session=True)
+        try:
+            _omni_gait.walk_probe(['--check'] + probe_arguments(s, gait_path, servo_path, sim_path, robot))
+            return None
+        except ValueError as e:
+            msg = str(e).replace('walk_probe: error: ', '')
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
-    if p.returncode == 0:
-        return None
-    msg = (p.stderr.strip().splitlines() or ['walk_probe --check: exit status %d' % p.returncode])[-1]
-    msg = msg.replace('walk_probe: error: ', '')
     for t in (gait_path, servo_path, sim_path):   # the merged files are gone: name what they came from
         msg = msg.replace(t, os.path.basename(t))
     return msg
 
 
-def probe_arguments(s, gait_path, servo_path, sim_path, robot, trace, json_path):
-    """walk_probe's command line for scenario s on `robot` (a Robot): commands become segments of
+def probe_arguments(s, gait_path, servo_path, sim_path, robot):
+    """walk_probe's command line for scenario s on `robot` (a Robot), without --trace and --json
+    (the binding returns both): commands become segments of
     whole control ticks (command i from gait tick max(1, tick_of(at)) on, as through ROS), cmd_vel /
     max_velocity the gait velocity (as gait_node's normalizeCommand: the robot description's
     max_velocity or the default, the gait config's on top), a zero command without walk_in_place a
@@ -329,7 +322,7 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot, trace, json_path)
         starts[min(K, max(1, tick_of(c['at'])))] = i
     bounds = sorted(starts)
     args = ['--config', gait_path, '--servo', servo_path, '--sim', sim_path, '--urdf', robot.urdf,
-            '--rate', str(1.0 / DT), '--trace', trace, '--json', json_path]
+            '--rate', str(1.0 / DT)]
     if robot.description:
         args += ['--robot', robot.description]
     if feedback_on(gait):   # closed loop, as gait_node with this config

@@ -25,6 +25,7 @@
 #include "mesh_bounds.h"
 #include "robot/robot_model.h"
 #include "simulator.h"
+#include "walk_probe_run.h"
 #include "yaml_config.h"
 
 namespace py = pybind11;
@@ -273,6 +274,38 @@ class PySimulator {
   std::vector<std::string> names_;
 };
 
+/// walk_probe's run in this process (walk_probe_run.h) with the GIL released; a Ctrl-C stops it.
+py::dict walkProbe(const std::vector<std::string>& args, bool trace, bool report, double timeout) {
+  std::string out, trace_text, json_text;
+  omni_gait_probe::TextSink out_sink(&out);
+  omni_gait_probe::ProbeIo io;
+  io.out = &out_sink;
+  io.trace = trace ? &trace_text : nullptr;
+  io.json = report ? &json_text : nullptr;
+  io.timeout = timeout;
+  io.interrupted = [] {
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;  // a pending KeyboardInterrupt stays set for the caller
+  };
+  int status = 0;
+  try {
+    py::gil_scoped_release nogil;
+    status = omni_gait_probe::runWalkProbe(args, io);
+  } catch (const omni_gait_probe::ProbeTimeout& e) {
+    throw py::value_error(std::string("walk_probe: ") + e.what());
+  } catch (const omni_gait_probe::ProbeError& e) {
+    throw py::value_error(std::string("walk_probe: error: ") + e.what());
+  } catch (const omni_gait_probe::ProbeInterrupted&) {
+    throw py::error_already_set();
+  }
+  py::dict d;
+  d["status"] = status;
+  d["stdout"] = out;
+  d["trace"] = trace ? py::object(py::str(trace_text)) : py::object(py::none());
+  d["json"] = report ? py::object(py::str(json_text)) : py::object(py::none());
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_omni_gait, m) {
@@ -325,4 +358,13 @@ Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
       .def("reset", &PySimulator::reset, "The robot back in its start pose")
       .def_property_readonly("dt", &PySimulator::dt, "Physics step [s]")
       .def_property_readonly("joint_names", &PySimulator::jointNames, "Joint names in the simulator's order");
+
+  m.def("walk_probe", &walkProbe, py::arg("args"), py::arg("trace") = false, py::arg("report") = false,
+        py::arg("timeout") = 0.0, R"doc(
+walk_probe's run in this process (the command line's arguments `args`, without the program name;
+src/tools/walk_probe_run.h). Returns {"status": 0 (did not fall) or 1 (fell), "stdout": its report
+lines, "trace": the --trace CSV text (trace=True, else None), "json": the --json report's text
+(report=True, else None)}; trace and report replace --trace and --json files. ValueError with
+walk_probe's one line on bad options or files ("walk_probe: error: ...") and after `timeout` [s]
+of wall time (0: none); a Ctrl-C raises KeyboardInterrupt. The GIL is released while it runs.)doc");
 }

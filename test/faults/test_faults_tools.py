@@ -23,6 +23,7 @@ import unittest
 import yaml
 
 from omni_gait import scenario as rs
+from omni_gait.tools import find_walk_probe
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
@@ -107,7 +108,7 @@ class BadFiles(Case):
                 self.assertEqual(p.stdout, '', 'CSV printed although the config was refused')
 
     def test_walk_probe_files(self):
-        exe = rs.find_walk_probe()
+        exe = find_walk_probe()
         for opt in ('--config', '--urdf', '--sim', '--servo'):
             for kind, (path, words) in self.bad.items():
                 with self.case(option=opt, kind=kind):
@@ -220,7 +221,7 @@ class SimulatorRanges(Case):
         self.assertFalse(os.path.exists(os.path.join(self.tmp, 'study.db')))
 
     def test_servo_keys_come_from_the_simulator(self):
-        keys = subprocess.run([rs.find_walk_probe(), '--servo-keys'], stdout=subprocess.PIPE,
+        keys = subprocess.run([find_walk_probe(), '--servo-keys'], stdout=subprocess.PIPE,
                               universal_newlines=True, check=True).stdout.split()
         self.assertIn('stall_torque', keys)
         urdf = os.path.join(PKG, 'urdf', 'omni_gait.urdf')

@@ -10,8 +10,11 @@ import csv
 import io
 import os
 import re
+import signal
 import subprocess
 import sys
+import threading
+import time
 import unittest
 
 import numpy as np
@@ -132,6 +135,66 @@ class Walk(unittest.TestCase):
             sim.push('no_link', [1.0, 0.0, 0.0], 0.01)
         with self.assertRaisesRegex(ValueError, 'URDF'):
             omni_gait.Simulator('/no_such.urdf')
+
+
+class WalkProbe(unittest.TestCase):
+    """omni_gait.walk_probe: walk_probe's run in this process (the in-process backend's)."""
+    ARGS = ['--config', CONFIG, '--segment', '0,0,0,1', '--segment', '1,0.2,0.3,2', '--segment', 'stop,1',
+            '--push', '1.5,base_link,0.8,0.3,0']
+
+    def test_the_command_lines_run_bit_for_bit(self):
+        """The same arguments: the same exit status, report lines, trace and JSON report (all but its
+        wall time) as the walk_probe program writes them."""
+        tmp = '/tmp/omni_gait_test_python_binding_probe'
+        os.makedirs(tmp, exist_ok=True)
+        trace, report = os.path.join(tmp, 'trace.csv'), os.path.join(tmp, 'probe.json')
+        p = subprocess.run([tool('walk_probe')] + self.ARGS + ['--trace', trace, '--json', report],
+                           capture_output=True, text=True)
+        got = omni_gait.walk_probe(self.ARGS, trace=True, report=True)
+        self.assertEqual(got['status'], p.returncode)
+        self.assertEqual(got['stdout'], p.stdout)
+        with open(trace) as f:
+            self.assertEqual(got['trace'], f.read())
+        self.assertEqual(len(got['trace'].splitlines()), 1 + 400)
+        wall = re.compile(r'"wall_time": [^,]*,')
+        with open(report) as f:
+            self.assertEqual(wall.sub('', got['json']), wall.sub('', f.read()))
+        self.assertIn('push at 1.50 s on base_link', got['stdout'])
+        plain = omni_gait.walk_probe(self.ARGS)
+        self.assertIsNone(plain['trace'])
+        self.assertIsNone(plain['json'])
+        self.assertEqual(plain['stdout'], p.stdout)
+
+    def test_bad_options_and_files_are_one_value_error(self):
+        for args, words in ((['--bogus'], "walk_probe: error: unknown option '--bogus'"),
+                            (['--config', '/no/such.yaml'], "walk_probe: error: cannot read config file '/no/such.yaml'"),
+                            (['--segment', '1,0,0'], 'walk_probe: error: --segment takes'),
+                            (['--push', '0.5,no_link,1,0,0', '--check'], "walk_probe: error: --push: ")):
+            with self.subTest(args=args):
+                with self.assertRaises(ValueError) as c:
+                    omni_gait.walk_probe(args)
+                self.assertTrue(str(c.exception).startswith(words), str(c.exception))
+                self.assertEqual(len(str(c.exception).splitlines()), 1)
+        ok = omni_gait.walk_probe(['--config', CONFIG, '--check'])
+        self.assertEqual(ok['status'], 0)
+        self.assertIn('check passed', ok['stdout'])
+
+    def test_timeout_stops_the_run(self):
+        with self.assertRaisesRegex(ValueError, r'^walk_probe: time-out after 0 s wall$'):
+            omni_gait.walk_probe(['--config', CONFIG, '--segment', '1,0,0,600'], timeout=1e-6)
+
+    def test_ctrl_c_stops_the_run(self):
+        """A SIGINT while it runs (the GIL released): KeyboardInterrupt within 100 ticks, long
+        before the 600 s walk would end."""
+        timer = threading.Timer(0.3, os.kill, (os.getpid(), signal.SIGINT))
+        t0 = time.time()
+        timer.start()
+        try:
+            with self.assertRaises(KeyboardInterrupt):
+                omni_gait.walk_probe(['--config', CONFIG, '--segment', '1,0,0,600'])
+        finally:
+            timer.cancel()
+        self.assertLess(time.time() - t0, 10.0)
 
 
 class Readme(unittest.TestCase):

@@ -1,0 +1,121 @@
+// walk_probe's run (the walk_probe command line, src/tools/walk_probe.cpp, and the Python binding's
+// omni_gait.walk_probe, the in-process backend of run_scenario and tune_gait): an open-loop walking experiment in-process, without ROS: the gait engine drives the
+// simulator core's servo targets at the control rate, nothing flows back from the simulator to
+// the gait. Deterministic and as fast as the physics allows; for finding and tuning parameters
+// and for the paper's experiments (pushes, the board, compliant against stiff servos).
+//
+//   walk_probe --config GAIT.yaml [--segment vx,vy,vphi,seconds | --segment stop,seconds]...
+//              [--param NAME=VALUE]... [--push t,link,ix,iy,iz[,duration]]...
+//              [--obstacle sx,sy,sz,x,y,z[,roll,pitch,yaw]]... [--preset NAME]
+//              [--urdf F] [--robot ROBOT.yaml] [--sim F] [--servo F] [--rate HZ] [--trace FILE.csv] [--json FILE]
+//              [--soft-start] [--start-in-place [--in-place-time S]] [--finish-stop] [--restart-hold S]
+//              [--feedback FEEDBACK.yaml [--imu-dropout t0,t1]...] [--check]
+//   walk_probe --servo-keys
+//
+// --check loads and validates everything a run would (gait config and overrides, URDF, sim and
+// servo configs, preset, obstacles, pushes: Simulator::create and Simulator::push, the
+// simulator's own ranges), then exits 0 without running, or 2 with the one error line;
+// run_scenario and tune_gait call it before they start anything. --servo-keys prints the servo
+// parameter names the servo config accepts (servoScalarKeys()), one per line.
+// Segments give the normalized gait velocity target V~ (eq. (20)); "0,0,0,T" steps in place and
+// "stop,T" stops (walk = false). --param overrides one gait parameter of the config (C1-C27, Ct0,
+// Ct1, nominal_period; the set is validated as a whole). --push applies a world-frame impulse
+// [N s] at the centre of mass of `link` through Simulator::push, spread over `duration` (default
+// 0.05 s), starting at the first control tick at or after sim time t. --obstacle adds a static box
+// (size, centre [m], optional roll pitch yaw [rad]) to the world before it is built. --preset
+// picks a servo preset of the servo file for the leg joints (e.g. stiff).
+// Prints one line per segment (achieved mean velocity in the robot's heading frame) and a summary.
+//
+// Start/stop experiment switches (each emulates a proposed engine change from the outside, still
+// open loop: they act only on the engine's input and configuration, from the engine's own state
+// and the run's clock; nothing from the simulator):
+//   --restart-hold S   after a stop, hold a walk request back until the engine has been halted
+//                      for S seconds (default 0: off, the request goes through at once).
+//   --finish-stop      a walk request that comes while the engine is stopping is held back until
+//                      the stop has ended in the halt pose (instead of blending back in from the
+//                      current blend); combine with --soft-start.
+//   --start-in-place   while the engine is halted or starting, the velocity given to it is zero:
+//                      the first step of every start is a step in place, the slew (21)-(23) to
+//                      the commanded velocity begins once the pattern is fully blended in.
+//   --in-place-time S  with --start-in-place: also keep the velocity at zero until S seconds
+//                      after the start began (default 0).
+//   --soft-start       every start from the halt pose (the first one too) begins with the leg
+//                      lift and ground push off (C6 = C7 = C8 = C9 = 0, set while halted; the halt
+//                      pose does not use them) and slews them back to the configured values from
+//                      the first tick of the start (the engine's own slew: max(0.5 s, change /
+//                      0.2 per s)), so that the lateral hip swing moves the trunk over the support
+//                      foot before the swing foot lifts. Uses only GaitEngine::setConfig.
+//
+// --feedback FILE: closed loop with the balance feedback layer (include/omni_gait/feedback.h) and
+// the parameters of FILE (a `feedback:` map, config/feedback.yaml). Each tick, the trunk's
+// orientation and angular velocity as the simulator's IMU gives them (base_link, as sim_node's
+// imu topic) go to BalanceFeedback::step with the engine's previous output, and its corrections
+// to the engine. Without it the run is open loop, as before. --imu-dropout t0,t1 withholds the
+// IMU samples for sim times in [t0, t1) (the feedback's dropout handling). A summary line reports
+// the feedback's status, reference confidence, dropouts and the largest deviation and corrections.
+//
+// Tracking error: per leg joint, the target the engine sent for a control tick minus the angle
+// the servo measures at the end of that tick (so it includes the servo's latency), RMS and largest
+// magnitude over all ticks of the run, and over the ticks of walking segments with full blend.
+//
+// --trace columns: t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee,
+//   state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment
+//   (base_link pose in the world; roll and pitch of the trunk [rad]; vx, vy base_link velocity in
+//   its heading frame [m/s], wz yaw rate [rad/s]; state 0 halted, 1 starting, 2 walking,
+//   3 stopping; walk_in the walk flag given to the engine; segment the index of the --segment).
+//
+// Exit status: 0 when the robot did not fall, 1 when it fell, 2 on bad options or files.
+#pragma once
+
+#include <cstddef>
+#include <cstdio>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace omni_gait_probe {
+
+/// Bad options or files: the one line walk_probe prints after "walk_probe: error: " (exit 2).
+struct ProbeError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+/// The run took longer than ProbeIo::timeout of wall time.
+struct ProbeTimeout : ProbeError {
+  using ProbeError::ProbeError;
+};
+
+/// ProbeIo::interrupted asked the run to stop (e.g. a Ctrl-C in the Python caller).
+struct ProbeInterrupted : std::exception {
+  const char* what() const noexcept override { return "walk_probe: interrupted"; }
+};
+
+/// Text output into a file or a string, printf-style.
+class TextSink {
+ public:
+  explicit TextSink(std::FILE* file) : file_(file) {}
+  explicit TextSink(std::string* text) : text_(text) {}
+  void print(const char* fmt, ...) __attribute__((format(printf, 2, 3)));
+  void write(const char* data, std::size_t n);
+
+ private:
+  std::FILE* file_ = nullptr;
+  std::string* text_ = nullptr;
+};
+
+/// Where a run's output goes, and when it stops early.
+struct ProbeIo {
+  TextSink* out = nullptr;          ///< the report lines (walk_probe's standard output); required
+  std::string* trace = nullptr;     ///< non-null: the --trace CSV into this string instead of a file
+  std::string* json = nullptr;      ///< non-null: the --json report into this string instead of a file
+  double timeout = 0.0;             ///< wall time after which the run throws ProbeTimeout [s]; 0: none
+  std::function<bool()> interrupted;  ///< polled every 100 control ticks; true: throws ProbeInterrupted
+};
+
+/// One walk_probe run with the command-line arguments `args` (without the program name).
+/// Returns walk_probe's exit status: 0 when the robot did not fall (or --check, --servo-keys),
+/// 1 when it fell. Throws ProbeError (bad options or files), ProbeTimeout, ProbeInterrupted.
+int runWalkProbe(const std::vector<std::string>& args, const ProbeIo& io);
+
+}  // namespace omni_gait_probe
