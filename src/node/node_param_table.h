@@ -75,6 +75,9 @@ struct NodeParam {
   ParamRange range;        ///< validated range of a number (unused for a string)
   const char* range_note;  ///< said after the range in the error line, e.g. "0 = off"; "" for none
   bool live;               ///< true: taken over while the node runs (rosparam set); false: read at start
+  /// true: a number the node writes to its namespace when absent, so that `rosparam get` shows the
+  /// value in force (every live number, and the control rate)
+  bool published;
   const char* meaning;     ///< one line
   NodeValue (*at)(NodeSettings&);  ///< where the value lives
 
@@ -119,35 +122,35 @@ inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   using S = NodeSettings;
   static const std::array<NodeParam, kNumNodeParams> table{{
-      {"rate", "Hz", {1.0, 1000.0}, "", false, "control rate: one engine tick and one joint_targets message per period",
+      {"rate", "Hz", {1.0, 1000.0}, "", false, true, "control rate: one engine tick and one joint_targets message per period",
        [](S& s) { return valueAt(&s.rate); }},
-      {"max_velocity/x", "m/s", {0.0, 100.0, true, false}, "", true, "forward speed of gait velocity Vx = 1: cmd_vel's linear.x is divided by it",
+      {"max_velocity/x", "m/s", {0.0, 100.0, true, false}, "", true, true, "forward speed of gait velocity Vx = 1: cmd_vel's linear.x is divided by it",
        [](S& s) { return valueAt(&s.max_velocity[0]); }},
-      {"max_velocity/y", "m/s", {0.0, 100.0, true, false}, "", true, "sideways speed of gait velocity Vy = 1: cmd_vel's linear.y is divided by it",
+      {"max_velocity/y", "m/s", {0.0, 100.0, true, false}, "", true, true, "sideways speed of gait velocity Vy = 1: cmd_vel's linear.y is divided by it",
        [](S& s) { return valueAt(&s.max_velocity[1]); }},
-      {"max_velocity/phi", "rad/s", {0.0, 100.0, true, false}, "", true, "turning speed of gait velocity Vphi = 1: cmd_vel's angular.z is divided by it",
+      {"max_velocity/phi", "rad/s", {0.0, 100.0, true, false}, "", true, true, "turning speed of gait velocity Vphi = 1: cmd_vel's angular.z is divided by it",
        [](S& s) { return valueAt(&s.max_velocity[2]); }},
-      {"cmd_timeout", "s", {0.0, 3600.0, true, false}, "", true, "no valid cmd_vel for this long (ROS time) stops the gait smoothly",
+      {"cmd_timeout", "s", {0.0, 3600.0, true, false}, "", true, true, "no valid cmd_vel for this long (ROS time) stops the gait smoothly",
        [](S& s) { return valueAt(&s.cmd_timeout); }},
-      {"max_command_ratio", "1", {1.0, kInf, false, true}, "", true, "a cmd_vel component beyond this many times its max_velocity is absurd and refused",
+      {"max_command_ratio", "1", {1.0, kInf, false, true}, "", true, true, "a cmd_vel component beyond this many times its max_velocity is absurd and refused",
        [](S& s) { return valueAt(&s.max_command_ratio); }},
-      {"odom_frame", "", {0.0, 0.0}, "", false, "frame id of ~odom's header (a tf frame: not empty, no spaces)",
+      {"odom_frame", "", {0.0, 0.0}, "", false, false, "frame id of ~odom's header (a tf frame: not empty, no spaces)",
        [](S& s) { return valueAt(&s.odom_frame); }},
-      {"base_frame", "", {0.0, 0.0}, "", false, "frame id of ~odom's child frame, the trunk (a tf frame: not empty, no spaces)",
+      {"base_frame", "", {0.0, 0.0}, "", false, false, "frame id of ~odom's child frame, the trunk (a tf frame: not empty, no spaces)",
        [](S& s) { return valueAt(&s.base_frame); }},
-      {"start_blend_time", "s", {0.0, 60.0}, "0 = no blend", false, "at start, the targets blend from the measured joints to the halt pose over at least this long",
+      {"start_blend_time", "s", {0.0, 60.0}, "0 = no blend", false, false, "at start, the targets blend from the measured joints to the halt pose over at least this long",
        [](S& s) { return valueAt(&s.start_blend_time); }},
-      {"start_blend_tolerance", "rad", {0.0, kPi}, "", false, "no start blend when every measured joint is this close to the halt pose already",
+      {"start_blend_tolerance", "rad", {0.0, kPi}, "", false, false, "no start blend when every measured joint is this close to the halt pose already",
        [](S& s) { return valueAt(&s.start_blend_tolerance); }},
-      {"joint_states_timeout", "s", {0.0, 60.0}, "", false, "at start, how long to wait for a joint_states message with every joint (else: the halt pose)",
+      {"joint_states_timeout", "s", {0.0, 60.0}, "", false, false, "at start, how long to wait for a joint_states message with every joint (else: the halt pose)",
        [](S& s) { return valueAt(&s.joint_states_timeout); }},
-      {"max_joint_speed", "rad/s", {0.0, 1000.0, true, false}, "", false, "no joint target moves faster than this nor than its URDF limit: a faster pattern is played slower",
+      {"max_joint_speed", "rad/s", {0.0, 1000.0, true, false}, "", false, false, "no joint target moves faster than this nor than its URDF limit: a faster pattern is played slower",
        [](S& s) { return valueAt(&s.max_joint_speed); }},
-      {"realtime_priority", "1", {0.0, 99.0}, "0 = off", false, "SCHED_FIFO priority of the control thread (0: the default scheduler)",
+      {"realtime_priority", "1", {0.0, 99.0}, "0 = off", false, false, "SCHED_FIFO priority of the control thread (0: the default scheduler)",
        [](S& s) { return valueAt(&s.realtime_priority); }},
-      {"joint_names/<joint>", "", {0.0, 0.0}, "", false, "the URDF name of the canonical joint the key names (right_knee, left_hip_yaw, ...), as in a robot.yaml",
+      {"joint_names/<joint>", "", {0.0, 0.0}, "", false, false, "the URDF name of the canonical joint the key names (right_knee, left_hip_yaw, ...), as in a robot.yaml",
        [](S& s) { return valueAt(&s.joint_names); }},
-      {"joint_offsets/<joint>", "rad", {-2.0 * kPi, 2.0 * kPi}, "", false, "the URDF angle of the canonical joint the key names at the gait's zero, as in a robot.yaml",
+      {"joint_offsets/<joint>", "rad", {-2.0 * kPi, 2.0 * kPi}, "", false, false, "the URDF angle of the canonical joint the key names at the gait's zero, as in a robot.yaml",
        [](S& s) { return valueAt(&s.joint_offsets); }},
   }};
   return table;

@@ -333,8 +333,8 @@ std::vector<std::string> publishedParamNames() {
   std::vector<std::string> names;
   for (const ParamInfo& p : gaitParams()) names.push_back(p.name);
   for (const NodeParam& p : nodeParams())
-    if (p.live) names.push_back(p.name);  // numbers, each
-  for (const char* n : {"rate", "feedback/enabled"}) names.push_back(n);
+    if (p.published) names.push_back(p.name);  // numbers, each
+  names.push_back("feedback/enabled");  // the feedback's one boolean (not in feedbackParams())
   for (const FeedbackParam& p : feedbackParams()) names.push_back("feedback/" + p.name());
   return names;
 }

@@ -66,6 +66,10 @@ TEST(NodeParamTable, EveryKeyOnceAndNoneOfTheEnginesOrTheFeedbacks) {
     EXPECT_EQ(isNumber(p), p.unit[0] != '\0') << p.name;
     if (p.live) {
       EXPECT_TRUE(p.in(NodeSettings{}).number) << p.name;
+      EXPECT_TRUE(p.published) << p.name << ": live, so shown on the parameter server";
+    }
+    if (p.published) {
+      EXPECT_TRUE(p.in(NodeSettings{}).number) << p.name << ": published, so a number";
     }
   }
   EXPECT_EQ(names.size(), kNumNodeParams);

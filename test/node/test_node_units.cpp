@@ -355,6 +355,10 @@ TEST(NodeParams, FeedbackParamsArePublishedFoundMissingAndHeldBack) {
   auto has = [&](const std::string& n) { return std::find(names.begin(), names.end(), n) != names.end(); };
   EXPECT_TRUE(has("feedback/enabled"));
   EXPECT_TRUE(has("feedback/imu_timeout"));
+  EXPECT_TRUE(has("rate"));               // published, though read at start only
+  EXPECT_TRUE(has("cmd_timeout"));        // live
+  EXPECT_FALSE(has("start_blend_time"));  // read at start, not published
+  EXPECT_EQ(std::count(names.begin(), names.end(), "rate"), 1);
   EXPECT_TRUE(has("feedback/step_lateral/smoothing"));
   EXPECT_TRUE(publishedParamIsBool("feedback/enabled"));
   EXPECT_FALSE(publishedParamIsBool("feedback/imu_timeout"));
