@@ -254,6 +254,10 @@ class PySimulator {
     d["base_orientation"] = vec(xyzw, 4);
     d["base_linear_velocity"] = vec(s.base_linear_velocity.data(), 3);
     d["base_angular_velocity"] = vec(s.base_angular_velocity.data(), 3);
+    const Eigen::Quaterniond qi(s.imu_orientation);
+    const double imu_xyzw[4] = {qi.x(), qi.y(), qi.z(), qi.w()};
+    d["imu_orientation"] = vec(imu_xyzw, 4);  // relative to gravity (sim_node's imu)
+    d["imu_linear_acceleration"] = vec(s.imu_linear_acceleration.data(), 3);
     d["fallen"] = s.fallen;
     d["fall_reason"] = std::string(s.fall_reason);
     d["contacts"] = s.contacts;
@@ -351,7 +355,8 @@ Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
            "Sets targets ({joint: angle} or one per joint_names) [rad], runs the physics for duration [s] "
            "(at least one step), returns the state: time, position, velocity, effort (per joint), "
            "base_position [m], base_orientation (x, y, z, w), base_linear_velocity, base_angular_velocity "
-           "(world), fallen, fall_reason, contacts")
+           "(world), imu_orientation (x, y, z, w; relative to gravity: a tilted floor's tilt included), "
+           "imu_linear_acceleration (base_link frame), fallen, fall_reason, contacts")
       .def("state", &PySimulator::state, "The state after the last step (see step)")
       .def("push", &PySimulator::push, py::arg("link"), py::arg("impulse"), py::arg("duration") = 0.0,
            "Applies impulse [N s] (world) at link's centre of mass over duration [s]")

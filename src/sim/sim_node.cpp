@@ -272,7 +272,7 @@ class SimNode {
     joints_.effort = s.effort;
     joint_pub_.publish(joints_);
 
-    const Eigen::Quaterniond q(s.base.linear());
+    const Eigen::Quaterniond q(s.imu_orientation);  // relative to gravity (a tilted floor's tilt included)
     const Eigen::Matrix3d Rt = s.base.linear().transpose();
     imu_.header.stamp = t;
     imu_.orientation.w = q.w();

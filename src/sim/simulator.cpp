@@ -165,6 +165,13 @@ bool Simulator::build(std::string* error) {
                                           Eigen::AngleAxisd(-c.floor_tilt_x, Eigen::Vector3d::UnitX()))
                                              .toRotationMatrix().col(2);
   dWorldSetGravity(world_, g.x(), g.y(), g.z());
+  // The IMU's frame of reference is gravity's: the level frame is the floor's turned back,
+  // level_from_world = Rx(tx) Ry(ty) (it takes g to -g z). Level: exactly the old arithmetic.
+  level_ = c.floor_tilt_x == 0.0 && c.floor_tilt_y == 0.0;
+  rest_specific_force_ = level_ ? Eigen::Vector3d(0, 0, c.gravity) : Eigen::Vector3d(-g);
+  level_from_world_ = (Eigen::AngleAxisd(c.floor_tilt_x, Eigen::Vector3d::UnitX()) *
+                       Eigen::AngleAxisd(c.floor_tilt_y, Eigen::Vector3d::UnitY()))
+                          .toRotationMatrix();
   dWorldSetERP(world_, c.erp);
   dWorldSetCFM(world_, c.cfm);
   dWorldSetQuickStepNumIterations(world_, static_cast<int>(c.iterations));
@@ -259,7 +266,7 @@ bool Simulator::build(std::string* error) {
   state_.standing_height = root.translation().z();  // above the floor, or the board it stands on
   state_.contacts = 0;
   prev_base_vel_.setZero();
-  imu_acc_ = Eigen::Vector3d(0, 0, c.gravity);
+  imu_acc_ = rest_specific_force_;
   return true;
 }
 
@@ -398,7 +405,7 @@ StepResult Simulator::step() {
   dBodyGetRelPointVel(b0, base_in_body_.translation().x(), base_in_body_.translation().y(),
                       base_in_body_.translation().z(), v);
   const Eigen::Vector3d vel(v[0], v[1], v[2]);
-  const Eigen::Vector3d acc = (vel - prev_base_vel_) / config_.physics_dt + Eigen::Vector3d(0, 0, config_.gravity);
+  const Eigen::Vector3d acc = (vel - prev_base_vel_) / config_.physics_dt + rest_specific_force_;  // a - g
   prev_base_vel_ = vel;
   // The IMU's low-pass (first order, time constant imu_filter), as the accelerometer's own DLPF.
   const double k = config_.physics_dt / (config_.imu_filter + config_.physics_dt);
@@ -439,6 +446,7 @@ const SimState& Simulator::state() {
   }
   dBodyID b0 = robot_.bodies[0];
   state_.base = bodyPose(b0) * base_in_body_;
+  state_.imu_orientation = level_ ? state_.base.linear() : Eigen::Matrix3d(level_from_world_ * state_.base.linear());
   dVector3 v;
   dBodyGetRelPointVel(b0, base_in_body_.translation().x(), base_in_body_.translation().y(),
                       base_in_body_.translation().z(), v);

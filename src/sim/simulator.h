@@ -34,6 +34,11 @@ struct SimState {
   Eigen::Vector3d base_linear_velocity = Eigen::Vector3d::Zero();   ///< of base_link's origin, world [m/s]
   Eigen::Vector3d base_angular_velocity = Eigen::Vector3d::Zero();  ///< world [rad/s]
   Eigen::Vector3d imu_linear_acceleration = Eigen::Vector3d::Zero();  ///< specific force, base_link frame, low-passed (imu_filter) [m/s^2]
+  /// base_link's orientation relative to gravity, as an IMU's orientation filter gives it: in the
+  /// level frame (z against gravity, x and y level). On a level floor the rotation of `base`; on a
+  /// tilted floor (floor_tilt_x, floor_tilt_y) it includes the floor's tilt, which `base` (in the
+  /// floor's frame, where the simulation runs) does not.
+  Eigen::Matrix3d imu_orientation = Eigen::Matrix3d::Identity();
   bool fallen = false;               ///< tilt > fall_tilt, base height < ratio * standing height, or a blow-up since the last reset()
   const char* fall_reason = "";      ///< "" (standing), "tilt", "height" or "physics blow-up"
   double standing_height = 0.0;      ///< base_link height at the start pose [m]
@@ -175,6 +180,10 @@ class Simulator {
   std::unique_ptr<Contacts> contacts_;
   Eigen::Vector3d prev_base_vel_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d imu_acc_ = Eigen::Vector3d::Zero();  ///< filtered specific force, world [m/s^2]
+  /// The specific force of a body at rest, -g, in the world (the floor's frame) [m/s^2]
+  Eigen::Vector3d rest_specific_force_ = Eigen::Vector3d::Zero();
+  bool level_ = true;                                     ///< no floor tilt
+  Eigen::Matrix3d level_from_world_ = Eigen::Matrix3d::Identity();  ///< floor frame -> level frame
   Eigen::Isometry3d base_in_body_ = Eigen::Isometry3d::Identity();  ///< base_link in body 0's frame
   SimState state_;
 };

@@ -444,7 +444,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
         for (const auto& w : imu_dropouts) dropped = dropped || (t >= w.first - 1e-9 && t < w.second - 1e-9);
         const omni_gait_sim::SimState& now = sim->state();
         omni_gait::ImuSample sample;
-        sample.orientation = Eigen::Quaterniond(now.base.linear());
+        sample.orientation = Eigen::Quaterniond(now.imu_orientation);  // relative to gravity, as sim_node's imu
         sample.angular_velocity = now.base.linear().transpose() * now.base_angular_velocity;
         in.feedback = feedback.step(tick, dropped ? nullptr : &sample, out);
         const omni_gait::FeedbackState& fs = feedback.state();
@@ -519,7 +519,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
             Eigen::Rotation2Dd(-yaw) * Eigen::Vector2d(st.base_linear_velocity.x(), st.base_linear_velocity.y());
         // The trunk's fused angles from the ground truth (open loop too), and with --feedback the
         // learned reference and the corrections of this tick (0 without).
-        const omni_gait::FusedAngles fused = omni_gait::fusedAngles(st.base.linear());
+        const omni_gait::FusedAngles fused = omni_gait::fusedAngles(st.imu_orientation);  // relative to gravity
         const omni_gait::FeedbackState& fb = feedback.state();
         const double fb_ref_pitch = closed_loop ? fb.reference[0] : 0.0, fb_ref_roll = closed_loop ? fb.reference[1] : 0.0;
         trace->print(

@@ -145,6 +145,46 @@ TEST(Floor, ATiltedFloorIsDownhillTheDocumentedWay) {
   EXPECT_LT(gentle.head<2>().norm(), 1e-3) << gentle.transpose();
 }
 
+// The IMU on a tilted floor measures against gravity, as a real one does: a box at rest on a 3 deg
+// slope (floor_tilt_y, gravity turned in the floor's frame) has an orientation tilted 3 deg
+// nose-down (downhill ahead) and a specific force of g pointing up along gravity in that frame, its
+// base-frame reading tilted 3 deg off the box's z. On a level floor the orientation is the
+// ground truth's, bit for bit.
+TEST(Floor, TheImuOnATiltedFloorMeasuresAgainstGravity) {
+  const double slope = 3.0 * M_PI / 180.0;
+  for (double tx : {0.0, slope}) {
+    for (double ty : {0.0, slope}) {
+      SimConfig c = projectSimConfig();
+      c.floor_tilt_x = tx;
+      c.floor_tilt_y = ty;
+      auto s = makeBox(c);
+      idle(s.get(), 0.5);
+      const SimState& st = s->state();
+      const Eigen::Matrix3d level_from_floor =
+          (Eigen::AngleAxisd(tx, Eigen::Vector3d::UnitX()) * Eigen::AngleAxisd(ty, Eigen::Vector3d::UnitY()))
+              .toRotationMatrix();
+      // The box lies flat on the floor: its orientation in the floor's frame is level ...
+      EXPECT_LT(std::acos(std::min(1.0, st.base.linear()(2, 2))), 1e-3) << tx << " " << ty;
+      // ... and the IMU's is the floor's tilt.
+      EXPECT_LT((st.imu_orientation - level_from_floor * st.base.linear()).norm(), 1e-12);
+      const double tilt = std::acos(std::min(1.0, st.imu_orientation(2, 2)));
+      EXPECT_NEAR(tilt, std::acos(std::cos(tx) * std::cos(ty)), 1e-3) << tx << " " << ty;
+      // Specific force at rest: +g along the level frame's z.
+      const Eigen::Vector3d f_level = st.imu_orientation * st.imu_linear_acceleration;
+      EXPECT_LT((f_level - Eigen::Vector3d(0, 0, c.gravity)).norm(), 0.02) << f_level.transpose();
+      // In the box's frame it leans by the slope: lying nose-down (downhill ahead, ty > 0), "up"
+      // is partly behind, so a real accelerometer reads -g sin(slope) along x (and the old
+      // floor-frame reading, 0, would hide the slope).
+      if (ty > 0) {
+        EXPECT_NEAR(st.imu_linear_acceleration.x(), -c.gravity * std::sin(ty), 0.02);
+      }
+      if (tx == 0.0 && ty == 0.0) {
+        EXPECT_TRUE(st.imu_orientation == st.base.linear());
+      }
+    }
+  }
+}
+
 /// A heavy base on a vertical (z) hinge with a light arm, no gravity: for the armature tests.
 const char* kArmUrdf = R"(<robot name="arm">
   <link name="base"><inertial><mass value="1.0"/><inertia ixx="0.01" iyy="0.01" izz="0.01" ixy="0" ixz="0" iyz="0"/></inertial></link>
