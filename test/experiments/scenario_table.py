@@ -12,8 +12,8 @@ anywhere else (tune/scenarios/*.yaml) work too. Each file goes through
 Run it with the environment of `source scripts/env.sh` (Debian's python3, the built workspace).
 
 Columns: scenario; command(s) in short form (a repeated schedule as "20 x (3 s at vx 0.15, 2 s zero)",
-any other schedule as the list of its segments; servo / gait overrides and obstacles of the file
-first); achieved: segment mean / whole strides ("steady") on the commanded axes (m/s, rad/s), for a
+any other schedule as the list of its segments; servo / gait / sim overrides and obstacles of the
+file first, more than three obstacles as their count, heights and extent); achieved: segment mean / whole strides ("steady") on the commanded axes (m/s, rad/s), for a
 repeated schedule the range of the per-walk means and how many stops halted (and how long after the
 zero command), for pushes the impulse, time and whether the robot survived it, for a straight
 forward or backward run the heading change; fell ("no" or "yes, T s"); sim [s]; wall [s]:
@@ -183,9 +183,25 @@ def extras_text(raw):
     gp = raw.get('gait_params')
     if isinstance(gp, dict) and gp:
         pre.append('gait ' + ', '.join('%s %s' % (k, v) for k, v in gp.items()))
+    sim = raw.get('sim')
+    if isinstance(sim, dict) and sim:
+        def sim_item(k, v):
+            if k.startswith('floor_tilt_') and isinstance(v, (int, float)):
+                return 'floor tilt %s %s deg' % (k[-1], g(math.degrees(v), 1))
+            return '%s %s' % (k, v)
+        pre.append('sim ' + ', '.join(sim_item(k, v) for k, v in sim.items()))
     world = raw.get('world')
     obst = world.get('obstacles') if isinstance(world, dict) else None
-    if isinstance(obst, list):
+    if isinstance(obst, list) and len(obst) > 3:   # a field of them: count, heights, extent
+        try:
+            h = [float(o['size'][2]) for o in obst]
+            x0 = min(float(o['position'][0]) - float(o['size'][0]) / 2 for o in obst)
+            x1 = max(float(o['position'][0]) + float(o['size'][0]) / 2 for o in obst)
+            post.append('over %d boxes (%s-%s cm high, x %s-%s m)' % (
+                len(obst), g(min(h) * 100, 2), g(max(h) * 100, 2), g(x0, 2), g(x1, 2)))
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError):
+            post.append('with %d obstacles' % len(obst))
+    elif isinstance(obst, list):
         for o in obst:
             try:
                 sx, sy, sz = (float(v) for v in o['size'])

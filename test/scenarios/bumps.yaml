@@ -1,6 +1,6 @@
 # Walking forward at 0.2 m/s for 30 s (after 2 s stepping in place) over a floor of 120 random
-# bumps 2.5-5 mm high, 3-8 cm square, randomly turned, over x 0.25-7 m, y -0.4-0.4 m.
-# Generated: test/scenarios/make_bumps.py --seed 1 --count 120 (do not edit by hand).
+# bumps 2.5-5.0 mm high, 3-8 cm square, randomly turned, over x 0.25-7 m, y -0.4-0.4 m.
+# Generated: test/scenarios/make_bumps.py --seed 1 --count 120 --max-height 0.005 (do not edit by hand).
 duration: 32.0
 world:
   obstacles:

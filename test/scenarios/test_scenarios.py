@@ -143,6 +143,27 @@ class Walk(unittest.TestCase):
     def test_turn_right(self):
         self.check(*self.CASES[5])
 
+    def test_three_degree_slopes_up_and_down_in_process(self):
+        """The feedback issue's slope: 0.2 m/s for 30 s up and down a 3 degree slope (the gravity
+        turned, floor_tilt_y), open loop and with config/feedback_sagittal.yaml (whose IMU sees the
+        slope): no fall, and at least 80 % of the commanded speed along the slope."""
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_slope_')
+        for name in ('slope_up', 'slope_down'):
+            for fb in ([], ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]):
+                with self.subTest(scenario=name, feedback=bool(fb)):
+                    report = os.path.join(tmp, name + '.json')
+                    p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process', *fb)
+                    self.assertEqual(p.returncode, 0, '%s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+                    with open(report) as f:
+                        r = json.load(f)
+                    seg = r['segments'][1]
+                    print('%s%s: steady vx %.3f, mean %.3f, fell %s, max tilt %.3f rad' % (
+                        name, ' (feedback)' if fb else '', seg['steady']['vx'], seg['achieved']['vx'], r['fell'],
+                        r['max_tilt']))
+                    self.assertFalse(r['fell'], '%s: fell at %s s' % (name, r['fall_time']))
+                    self.assertAlmostEqual(r['sim_time'], 32.0, places=6)
+                    self.assertGreaterEqual(seg['steady']['vx'], 0.8 * 0.2)
+
     def test_second_robot_walks_every_direction(self):
         """The KidSize robot (urdf/kidsize.urdf with its description and servos) with
         config/kidsize.yaml (tune_gait's set for it, tune/kidsize.yaml): forward,
