@@ -18,7 +18,10 @@ import sys
 
 import probe
 
-DIRS = {"forward": (1, 0, 0), "backward": (-1, 0, 0), "left": (0, 1, 0), "right": (0, -1, 0)}
+_D = 0.5 ** 0.5  # the diagonals: unit vectors at 45 degrees
+DIRS = {"forward": (1, 0, 0), "backward": (-1, 0, 0), "left": (0, 1, 0), "right": (0, -1, 0),
+        "forward_left": (_D, _D, 0), "forward_right": (_D, -_D, 0), "backward_left": (-_D, _D, 0),
+        "backward_right": (-_D, -_D, 0)}
 
 
 def survives(impulse, direction, t_push, a, cfg_args):
@@ -62,7 +65,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", default="")
     ap.add_argument("--param", action="append", default=[])
-    ap.add_argument("--dirs", default="forward,backward,left,right")
+    ap.add_argument("--dirs", default="forward,backward,left,right",
+                    help="comma-separated, of " + ", ".join(DIRS) + " (the diagonals at 45 deg, unit impulse)")
     ap.add_argument("--t0", type=float, default=4.0, help="first push time [s]")
     ap.add_argument("--phases", type=int, default=6, help="push times spread over one gait cycle")
     ap.add_argument("--config", default=probe.CONFIG, help="gait config (default config/nimbro_op_sim.yaml)")
@@ -76,6 +80,9 @@ def main():
     ap.add_argument("--feedback", default="", help="closed loop: walk_probe --feedback FILE (config/feedback.yaml format)")
     ap.add_argument("--walk", default="0,0,0", help="gait velocity V~ vx,vy,vphi while pushed (default 0,0,0: in place)")
     a = ap.parse_args()
+    for d in a.dirs.split(","):
+        if d not in DIRS:
+            raise SystemExit("push_bisect: unknown direction '%s' (known: %s)" % (d, ", ".join(DIRS)))
     cfg_args = (["--preset", a.preset] if a.preset else []) + sum((["--param", p] for p in a.param), []) + \
         (["--feedback", a.feedback] if a.feedback else [])
     if not a.cycle:
@@ -102,10 +109,10 @@ def main():
             _, r = survives(lo, d, tp, a, cfg_args)
             tau = r["pushes"][0]["tau"]
             results[d].append({"t_push": tp, "tau": tau, "survived": lo, "fell_at": hi})
-            print("%-8s t_push %.3f s  tau %+.3f  survived %.2f N s  falls at %s" %
+            print("%-14s t_push %.3f s  tau %+.3f  survived %.2f N s  falls at %s" %
                   (d, tp, tau, lo, "%.2f" % hi if hi is not None else ">max"), flush=True)
         s = [x["survived"] for x in results[d]]
-        print("%-8s min %.2f  max %.2f N s" % (d, min(s), max(s)), flush=True)
+        print("%-14s min %.2f  max %.2f N s" % (d, min(s), max(s)), flush=True)
     example = probe.shell(["--segment", "%s,%g" % (a.walk, times[0] + a.after),
                            "--push", "%g,base_link,IX,IY,IZ,%g" % (times[0], a.duration)] + cfg_args)
     print("command per run:", example)
