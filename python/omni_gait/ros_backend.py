@@ -20,6 +20,7 @@ import re
 import shutil
 import signal
 import socket
+import struct
 import subprocess
 import sys
 import tempfile
@@ -202,6 +203,22 @@ def stop_bag(p, path, run_failed=False):
         raise RuntimeError('rosbag record did not close the bag %s' % path)
 
 
+def raw_class(cls):
+    """A message class that keeps a message of type `cls` serialized (rospy.AnyMsg: the bytes in
+    `_buff`, no (de)serialization) but names cls's type and md5sum, so that a roscpp node accepts it
+    when it is published; decoded later with cls().deserialize(bytes)."""
+    import rospy
+    return type('Raw' + cls.__name__, (rospy.AnyMsg,),
+                {'__slots__': [], '_type': cls._type, '_md5sum': cls._md5sum, '_full_text': cls._full_text})
+
+
+def raw_tick(buff):
+    """The control tick of a serialized message that starts with a std_msgs/Header (seq, then the
+    stamp's secs and nsecs): round(stamp / DT), the stamp as genpy's to_sec() computes it."""
+    secs, nsecs = struct.unpack_from('<II', buff, 4)
+    return int(round((float(secs) + float(nsecs) / 1e9) / DT))
+
+
 def quat_yaw_tilt(q):
     yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
     r22 = 1.0 - 2.0 * (q.x * q.x + q.y * q.y)
@@ -250,10 +267,15 @@ class Runner(Recorder):
         from std_msgs.msg import String
         self.reason_sub = rospy.Subscriber('/sim_node/fall_reason', String, self.on_fall_reason, queue_size=None)
         from omni_gait.msg import GaitState
-        self.js_sub = rospy.Subscriber('/joint_states', JointState, self.on_joint_states, queue_size=None)
-        self.state_sub = rospy.Subscriber('/gait_node/state', GaitState, self.on_state, queue_size=None,
+        # The joint states, gait states and targets stay serialized while the run goes (decoded by
+        # decode() after it): the relay forwards the targets' bytes as they came, and the runner's
+        # threads spend no time on decoding while the nodes wait for the relay.
+        self.GaitState, self.RawJointState = GaitState, raw_class(JointState)
+        self.decoded = False
+        self.js_sub = rospy.Subscriber('/joint_states', self.RawJointState, self.on_joint_states, queue_size=None)
+        self.state_sub = rospy.Subscriber('/gait_node/state', raw_class(GaitState), self.on_state, queue_size=None,
                                           tcp_nodelay=True)
-        self.tgt_sub = rospy.Subscriber('/gait_joint_targets', JointState, self.on_targets, queue_size=None,
+        self.tgt_sub = rospy.Subscriber('/gait_joint_targets', self.RawJointState, self.on_targets, queue_size=None,
                                         tcp_nodelay=True)
         end = time.time() + timeout
         for srv in ('/sim_node/push', '/gait_node/walk_in_place'):
@@ -291,7 +313,7 @@ class Runner(Recorder):
         self.wall0 = time.time()
         with warnings.catch_warnings():
             warnings.simplefilter('ignore')
-            self.relay_pub = self.rospy.Publisher('/joint_targets', self.JointState, queue_size=None,
+            self.relay_pub = self.rospy.Publisher('/joint_targets', self.RawJointState, queue_size=None,
                                                   tcp_nodelay=True)
 
     def send_command(self, i):
@@ -339,19 +361,35 @@ class Runner(Recorder):
                     self.fall_k = k
                     self.fall_reason = 'tilt' if tilt > self.fall_tilt else 'height'
 
-    def on_state(self, m):
-        k = int(round(m.header.stamp.to_sec() / DT))
+    def on_state(self, m):   # serialized: decode()
+        b = bytes(m._buff)
         with self.lock:
-            self.states[k] = (m.tau, m.motion_state)
+            if not self.decoded:
+                self.states[raw_tick(b)] = b
 
     def _legs(self, m):
         return {n: q for n, q in zip(m.name, m.position) if n in self.leg_joints}
 
-    def on_joint_states(self, m):
-        k = int(round(m.header.stamp.to_sec() / DT))
-        legs = self._legs(m)
+    def on_joint_states(self, m):   # serialized: decode()
+        b = bytes(m._buff)
         with self.lock:
-            self.measured[k] = legs
+            if not self.decoded:
+                self.measured[raw_tick(b)] = b
+
+    def decode(self):
+        """After the run: the gait states (tau, motion state), the targets and the measured leg
+        joints of every tick from the bytes the callbacks kept. What arrives after it (sim_node
+        still publishing while the run is torn down) is not recorded."""
+        with self.lock:
+            self.decoded = True
+            for d in (self.targets, self.measured):
+                for k, b in d.items():
+                    if isinstance(b, bytes):
+                        d[k] = self._legs(self.JointState().deserialize(b))
+            for k, b in self.states.items():
+                if isinstance(b, bytes):
+                    m = self.GaitState().deserialize(b)
+                    self.states[k] = (m.tau, m.motion_state)
 
     def on_fallen(self, m):
         with self.lock:
@@ -365,10 +403,10 @@ class Runner(Recorder):
                 self.fall_k = max(self.gt)
                 self.fall_reason = m.data
 
-    def on_targets(self, m):
+    def on_targets(self, m):   # serialized: relayed as it came, decoded by decode()
         if self.done.is_set():
             return
-        k = int(round(m.header.stamp.to_sec() / DT))
+        k = raw_tick(m._buff)
         try:
             with self.lock:
                 fall_k = self.fall_k
@@ -381,7 +419,7 @@ class Runner(Recorder):
             if k + 1 in self.cmd_at and k + 1 > 1:
                 self.send_command(self.cmd_at[k + 1])
             self.relayed.append(k)
-            self.targets[k] = self._legs(m)
+            self.targets[k] = bytes(m._buff)
             self.relay_pub.publish(m)
             self.progress(k)
         except Exception as e:  # a service died: the run is over
@@ -488,6 +526,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             raise RuntimeError(r.error)
         wall = time.time() - r.wall0
         last = r.wait_data(10.0)
+        r.decode()
         if bag is not None:
             stop_bag(bag, args.bag)
             bag = None
