@@ -39,7 +39,7 @@ endif()
 catkin_python_setup()
 
 add_message_files(FILES GaitState.msg)
-add_service_files(FILES Push.srv)
+add_service_files(FILES Push.srv Hold.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 
 # The engine's include dir only: the engine is header-only, and the libraries built here (yaml

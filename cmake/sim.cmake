@@ -45,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
 
   add_rostest_gtest(test_sim_node test/sim/sim_node.test test/sim/test_sim_node.cpp)
   add_rostest(test/sim/sim_lockstep.test DEPENDENCIES test_sim_node)
+  add_rostest(test/sim/sim_hold.test DEPENDENCIES test_sim_node)
   if(OMNI_GAIT_BUILD_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/node.cmake")
     add_rostest(test/sim/sim_gait_lockstep.test DEPENDENCIES test_sim_node)  # needs gait_node
   endif()

@@ -2,9 +2,9 @@
 <!-- The demo: the simulated robot walks a scripted tour (forward, sideways, turning, a curve, stop),
      headless, lock-stepped and faster than real time, and ends with a summary table.
        roslaunch omni_gait demo.launch [gui:=true] [tour:=FILE.yaml] [config:=GAIT.yaml] [report:=FILE.json]
-     The tour is run by scripts/run_scenario ~attach mode on the nodes started here: gait_node's
-     joint_targets go to the runner (gait_joint_targets), which relays them to sim_node tick by tick
-     (see run_scenario's header for why that makes the run deterministic). When the tour ends the
+     The tour is run by scripts/run_scenario ~attach mode on the nodes started here: sim_node starts
+     held (hold_at_start) and the runner acts at the ticks where a command or push is due through
+     sim_node's ~hold (see python/omni_gait/ros_backend.py for why that makes the run deterministic). When the tour ends the
      runner exits and takes the launch down (roslaunch says so with its "REQUIRED process has died"
      banner). scripts/main.sh starts this file with run_tour:=false, runs the tour itself and then
      stops the launch, so that the demo ends with the tour's summary. gui:=true adds RViz (the rviz
@@ -26,10 +26,11 @@
     <param name="lockstep_timeout" value="30.0"/>
     <param name="lockstep_start_timeout" value="120.0"/>
     <param name="control_period" value="0.01"/>
+    <param name="hold_at_start" value="true"/>
+    <param name="gait_config" value="$(arg config)"/>   <!-- starts in its halt pose, as run_scenario's runs -->
   </node>
 
   <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
-    <remap from="joint_targets" to="gait_joint_targets"/>
     <rosparam command="load" file="$(arg config)"/>
     <param name="cmd_timeout" value="3600.0"/>   <!-- the runner sends each command once -->
   </node>

@@ -6,7 +6,7 @@ process through the binding (omni_gait._omni_gait.walk_probe, with the GIL relea
 drives the engine from control tick max(1, tick_of(at)) on with cmd_vel / max_velocity as gait
 velocity (gait_node's mapping; a zero command without walk_in_place stops), pushes and obstacles
 as in sim_node. The report has the same schema ("backend": "in-process"); test_scenarios.py checks
-that both backends agree. About three times faster than through ROS; tune_gait uses it.
+that both backends agree. About 2.3 times faster than through ROS; tune_gait uses it.
 """
 import json
 import math

@@ -1,16 +1,19 @@
 """The ROS backend of run_scenario: its own master and nodes (sim_node in lock-step, gait_node), the
 runner that drives them tick by tick and records the run (Runner), --bag.
 
-Determinism. sim_node waits each 10 ms control period for joint_targets stamped >= t. gait_node's
-output is remapped to gait_joint_targets and this runner relays it to joint_targets, so the
-simulator advances only when the runner lets it. Everything the runner does for tick k happens while
-it holds the targets of tick k - 1 (commands) or k (pushes): a command is published and then
+Determinism. sim_node waits each 10 ms control period for joint_targets stamped >= t, and
+gait_node's targets reach it directly. The runner acts only at the ticks where something is due,
+through sim_node's holds (~hold, ~hold_at_start): at a hold tick k sim_node, once it has gait_node's
+targets of tick k, waits until the runner's next ~hold call, so everything the runner does for tick
+k happens while the simulation stands at k: a command due at tick k + 1 is published and then
 confirmed with a synchronous ~walk_in_place service call on a fresh connection (gait_node handles
 cmd_vel and the service on one FIFO spinner thread, and the fresh connection's handshake needs
-gait_node's poll thread to have read the earlier cmd_vel), pushes are synchronous service calls on
-sim_node, which applies them from the period it is waiting at. ~cmd_timeout is set to an hour so
-it never fires. The same scenario therefore gives the same gait ticks and the same physics: the
-report is identical from run to run except the wall-clock figures.
+gait_node's poll thread to have read the earlier cmd_vel), pushes due at k are synchronous service
+calls on sim_node, which applies them from the period it is held at. The run starts held (what is
+due at tick 0 and 1 first) and ends held at the last tick. ~cmd_timeout is set to an hour so it
+never fires. The same scenario therefore gives the same gait ticks and the same physics: the report
+is identical from run to run except the wall-clock figures. (Before, every tick's targets went
+through the runner, which relayed them to sim_node: the same reports, about 1.5x slower.)
 
 Open loop: the ground truth goes into the report only, never to the gait.
 """
@@ -91,7 +94,7 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
     # sim_node starts the robot in this config's halt pose on this robot (the robot layer), as
     # walk_probe starts it.
     sim = {'lockstep': True, 'real_time_factor': 0.0, 'lockstep_timeout': 30.0,
-           'lockstep_start_timeout': 120.0, 'control_period': DT,
+           'lockstep_start_timeout': 120.0, 'control_period': DT, 'hold_at_start': True,
            'servo_config': servo_path, 'sim_config': sim_config, 'gait_config': gait_path}
     if robot.description:
         sim['robot_config'] = robot.description
@@ -110,7 +113,6 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
     <rosparam command="load" file="%(sim)s"/>
   </node>
   <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
-    <remap from="joint_targets" to="gait_joint_targets"/>
 %(desc)s    <rosparam command="load" file="%(gait)s"/>
   </node>
 %(rsp)s</launch>
@@ -125,11 +127,9 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
 # ------------------------------------------------------------------------------------------------
 # The run
 
-# What --bag records: the gait node's joint targets (the runner relays the same messages to
-# /joint_targets, whose publisher appears only when the run starts: not recorded), the measured
-# joints, the IMU, the ground truth and fall flags, the gait node's state and odometry, the
-# commands, tf and the simulated clock.
-BAG_TOPICS = ('/gait_joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
+# What --bag records: the gait node's joint targets, the measured joints, the IMU, the ground truth
+# and fall flags, the gait node's state and odometry, the commands, tf and the simulated clock.
+BAG_TOPICS = ('/joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
               '/sim_node/fallen', '/sim_node/fall_reason', '/gait_node/state', '/gait_node/odom', '/cmd_vel',
               '/tf', '/tf_static', '/clock')
 
@@ -227,7 +227,7 @@ def quat_yaw_tilt(q):
 
 
 class Runner(Recorder):
-    """The lock-step run through ROS: publishes the commands, relays gait_node's targets, calls the
+    """The lock-step run through ROS: publishes the commands at sim_node's holds, records gait_node's targets, calls the
     pushes, and records the ground truth, gait states and joints of every tick (the Recorder)."""
 
     # ---- ROS setup
@@ -268,21 +268,22 @@ class Runner(Recorder):
         self.reason_sub = rospy.Subscriber('/sim_node/fall_reason', String, self.on_fall_reason, queue_size=None)
         from omni_gait.msg import GaitState
         # The joint states, gait states and targets stay serialized while the run goes (decoded by
-        # decode() after it): the relay forwards the targets' bytes as they came, and the runner's
-        # threads spend no time on decoding while the nodes wait for the relay.
+        # decode() after it): the runner's threads spend no time on decoding while the nodes run.
         self.GaitState, self.RawJointState = GaitState, raw_class(JointState)
         self.decoded = False
+        self.holds = []   # start()
         self.js_sub = rospy.Subscriber('/joint_states', self.RawJointState, self.on_joint_states, queue_size=None)
         self.state_sub = rospy.Subscriber('/gait_node/state', raw_class(GaitState), self.on_state, queue_size=None,
                                           tcp_nodelay=True)
-        self.tgt_sub = rospy.Subscriber('/gait_joint_targets', self.RawJointState, self.on_targets, queue_size=None,
+        self.tgt_sub = rospy.Subscriber('/joint_targets', self.RawJointState, self.on_targets, queue_size=None,
                                         tcp_nodelay=True)
         end = time.time() + timeout
-        for srv in ('/sim_node/push', '/gait_node/walk_in_place'):
+        for srv in ('/sim_node/push', '/sim_node/hold', '/gait_node/walk_in_place'):
             self.wait_service(srv, end, alive)
-        from omni_gait.srv import Push
+        from omni_gait.srv import Hold, Push
         from std_srvs.srv import SetBool
         self.push_srv = rospy.ServiceProxy('/sim_node/push', Push)
+        self.hold_srv = rospy.ServiceProxy('/sim_node/hold', Hold, persistent=True)
         self.SetBool = SetBool
         while time.time() < end:
             if not alive():
@@ -304,17 +305,26 @@ class Runner(Recorder):
         return False
 
     def start(self):
-        """Applies what is due before the first gait tick, then lets the simulator run."""
+        """Applies what is due before the first gait tick, then lets the simulator run (sim_node
+        starts held, ~hold_at_start) to the first tick where something is due."""
+        # The ticks to hold at: where a push is due (k > 0), before a command is due (k + 1 > 1),
+        # and the last one.
+        holds = {k for k in self.push_at if k > 0} | {k - 1 for k in self.cmd_at if k > 1} | {self.K}
+        self.holds = sorted(k for k in holds if 0 < k <= self.K)
         for k in sorted(self.cmd_at):
             if k <= 1:
                 self.send_command(self.cmd_at[k])
         for i in self.push_at.get(0, []):
             self.do_push(i, 0)
         self.wall0 = time.time()
-        with warnings.catch_warnings():
-            warnings.simplefilter('ignore')
-            self.relay_pub = self.rospy.Publisher('/joint_targets', self.RawJointState, queue_size=None,
-                                                  tcp_nodelay=True)
+        self.hold_next(0)
+
+    def hold_next(self, k):
+        """Releases sim_node's hold (at tick k, or the start) and sets the next one."""
+        nxt = next((h for h in self.holds if h > k), 0)
+        r = self.hold_srv(nxt)
+        if not r.success:
+            raise RuntimeError('sim_node ~hold %d refused: %s' % (nxt, r.message))
 
     def send_command(self, i):
         c = self.s['commands'][i]
@@ -403,7 +413,7 @@ class Runner(Recorder):
                 self.fall_k = max(self.gt)
                 self.fall_reason = m.data
 
-    def on_targets(self, m):   # serialized: relayed as it came, decoded by decode()
+    def on_targets(self, m):   # serialized: decoded by decode()
         if self.done.is_set():
             return
         k = raw_tick(m._buff)
@@ -413,14 +423,14 @@ class Runner(Recorder):
             if k >= self.K or (fall_k is not None and k >= fall_k):
                 self.done.set()
                 return
-            for i in self.push_at.get(k, []):
-                if k > 0:
-                    self.do_push(i, k)
-            if k + 1 in self.cmd_at and k + 1 > 1:
-                self.send_command(self.cmd_at[k + 1])
             self.relayed.append(k)
             self.targets[k] = bytes(m._buff)
-            self.relay_pub.publish(m)
+            if k in self.holds:   # sim_node stands at tick k until hold_next
+                for i in self.push_at.get(k, []):
+                    self.do_push(i, k)
+                if k + 1 in self.cmd_at:
+                    self.send_command(self.cmd_at[k + 1])
+                self.hold_next(k)
             self.progress(k)
         except Exception as e:  # a service died: the run is over
             self.fail('tick %d: %s' % (k, e))

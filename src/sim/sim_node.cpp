@@ -9,6 +9,11 @@
 // as stamped now). At start it waits for a joint_targets publisher and then runs the first period
 // (0 -> control_period) unasked. Otherwise it paces itself to ~real_time_factor (1 = real time,
 // 0 = as fast as possible).
+// Holds (lock-step): ~hold (omni_gait/Hold) names a control period at which sim_node, once it has
+// that period's targets, waits until the next ~hold call before it simulates on (at most
+// ~lockstep_timeout, then it warns and goes on); with ~hold_at_start it also waits before the first
+// period. run_scenario uses them to act at exact ticks while gait_node's targets reach sim_node
+// directly.
 //
 // The robot: robot_description (URDF) and ~robot_config (its robot description, robot.yaml:
 // joint_names, joint_offsets; default: the canonical joint names, no offsets), read by the robot
@@ -20,6 +25,7 @@
 // at 0 but for start_positions.
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
+#include <omni_gait/Hold.h>
 #include <omni_gait/Push.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
@@ -73,6 +79,9 @@ class SimNode {
     pnh_.param("lockstep_start_timeout", lockstep_start_timeout_, 30.0);
     pnh_.param("control_period", control_period_, 0.01);
     pnh_.param("publish_tf", publish_tf_, true);
+    bool hold_at_start = false;
+    pnh_.param("hold_at_start", hold_at_start, false);
+    hold_tick_ = hold_at_start && lockstep_ ? 0 : -1;
     if (!(rtf_ >= 0.0) || !std::isfinite(rtf_)) rtf_ = 1.0;
     steps_per_period_ = std::max(1, static_cast<int>(std::lround(control_period_ / sim_->dt())));
     for (int j = 0; j < sim_->numJoints(); ++j) index_[sim_->jointName(j)] = j;
@@ -88,6 +97,7 @@ class SimNode {
     target_sub_ = nh_.subscribe("joint_targets", kTargetQueue, &SimNode::onTargets, this,
                                 ros::TransportHints().tcpNoDelay());
     push_srv_ = pnh_.advertiseService("push", &SimNode::onPush, this);
+    hold_srv_ = pnh_.advertiseService("hold", &SimNode::onHold, this);
     reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
     torque_srv_ = pnh_.advertiseService("torque", &SimNode::onTorque, this);
 
@@ -110,6 +120,7 @@ class SimNode {
   void run() {
     publishState();
     if (lockstep_) waitForTargetPublisher();
+    if (lockstep_) waitWhileHeld();  // ~hold_at_start: until the first ~hold call
     ros::WallTime wall0 = ros::WallTime::now();
     double sim0 = sim_->state().time;
     bool first = true;
@@ -130,6 +141,7 @@ class SimNode {
         ROS_ERROR("sim_node: physics stopped after %d blow-ups in a row (t = %.3f s); the robot stays fallen until ~reset "
                   "(check physics_dt, iterations and the servo settings)", kMaxBlowUps, sim_->state().time);
       }
+      ++period_;
       publishState();
       if (!lockstep_ && rtf_ > 0.0) {
         const double ahead = (sim_->state().time - sim0) / rtf_ - (ros::WallTime::now() - wall0).toSec();
@@ -165,6 +177,40 @@ class SimNode {
     ros::getGlobalCallbackQueue()->callAvailable();
   }
 
+  /// While ~hold names the current period: serves callbacks (the pushes and the ~hold call that
+  /// releases it) for at most ~lockstep_timeout wall seconds, then warns and goes on.
+  void waitWhileHeld() {
+    const ros::WallTime start = ros::WallTime::now();
+    while (ros::ok() && hold_tick_ == period_) {
+      if ((ros::WallTime::now() - start).toSec() > lockstep_timeout_) {
+        ++lockstep_timeouts_;
+        if (lockstep_log_()) ROS_WARN("sim_node: lock-step: held at t = %.3f s for %.2f s wall without a ~hold call; "
+                          "simulating on", clock_.clock.toSec(), lockstep_timeout_);
+        hold_tick_ = -1;
+        break;
+      }
+      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+    }
+  }
+
+  bool onHold(omni_gait::Hold::Request& req, omni_gait::Hold::Response& res) {
+    if (!lockstep_) {
+      res.success = false;
+      res.message = "not in lock-step (~lockstep false): nothing to hold";
+    } else if (req.tick != 0 && static_cast<long>(req.tick) <= period_) {
+      res.success = false;
+      res.message = "tick " + std::to_string(req.tick) + " is not after the current control period " +
+                    std::to_string(period_);
+    } else {
+      const bool released = hold_tick_ == period_;
+      hold_tick_ = req.tick == 0 ? -1 : static_cast<long>(req.tick);
+      res.success = true;
+      res.message = (released ? "released period " + std::to_string(period_) + "; " : std::string()) +
+                    (req.tick ? "holding at " + std::to_string(req.tick) : std::string("no hold"));
+    }
+    return true;
+  }
+
   void waitForTargets() {
     const ros::Time now = clock_.clock;
     const ros::WallTime start = ros::WallTime::now();
@@ -185,6 +231,7 @@ class SimNode {
         last_clock = ros::WallTime::now();
       }
     }
+    waitWhileHeld();
   }
 
   void onTargets(const ros::MessageEvent<sensor_msgs::JointState const>& event) {
@@ -327,6 +374,8 @@ class SimNode {
   std::unique_ptr<Simulator> sim_;
   double rtf_ = 1.0, lockstep_timeout_ = 1.0, lockstep_start_timeout_ = 30.0, control_period_ = 0.01;
   bool lockstep_ = false, publish_tf_ = true;
+  long period_ = 0;      ///< control periods simulated since the start (the one waited for in lock-step)
+  long hold_tick_ = -1;  ///< ~hold: the period to hold at (-1: none; 0 with ~hold_at_start)
   int steps_per_period_ = 10;
   std::unordered_map<std::string, int> index_;
   std::set<std::string> warned_names_;
@@ -342,7 +391,7 @@ class SimNode {
 
   ros::Publisher clock_pub_, joint_pub_, imu_pub_, odom_pub_, fallen_pub_, fall_reason_pub_;
   ros::Subscriber target_sub_;
-  ros::ServiceServer push_srv_, reset_srv_, torque_srv_;
+  ros::ServiceServer push_srv_, hold_srv_, reset_srv_, torque_srv_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;
   rosgraph_msgs::Clock clock_;
   sensor_msgs::JointState joints_;

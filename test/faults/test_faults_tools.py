@@ -10,6 +10,7 @@ its own FATAL line.
     file, an empty file.
 """
 import contextlib
+import json
 import os
 import re
 import shutil
@@ -318,6 +319,20 @@ class Demo(Case):
         import rosgraph
         self.assertFalse(rosgraph.Master('/faults_demo', master_uri='http://127.0.0.1:%s' % m.group(1)).is_online(),
                          'the demo left its master running')
+        # The demo's nodes are run_scenario's (the robot starts in the gait config's halt pose):
+        # the same tour through run_scenario's own launch gives the same report.
+        own = os.path.join(tmp, 'own.json')
+        q = subprocess.run([sys.executable, RUNNER, tour, '--report', own, '--quiet'], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, universal_newlines=True, env=env(), timeout=180.0)
+        self.assertEqual(q.returncode, 0, q.stdout)
+        wall = ('wall_time', 'real_time_factor', 'startup_time')
+        with open(report) as f, open(own) as g:
+            a, b = json.load(f), json.load(g)
+        for k in wall:
+            a.pop(k, None)
+            b.pop(k, None)
+        self.assertEqual(a['final_pose'], b['final_pose'])
+        self.assertEqual(a, b)
         shutil.rmtree(tmp, ignore_errors=True)
 
 

@@ -247,14 +247,14 @@ class Determinism(unittest.TestCase):
             info = b.get_type_and_topic_info().topics
             counts = {t: info[t].message_count for t in info}
             ticks = int(round(report['sim_time'] / 0.01))
-            for t in ('/gait_joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
+            for t in ('/joint_targets', '/joint_states', '/imu', '/sim_node/ground_truth',
                       '/gait_node/state', '/gait_node/odom', '/cmd_vel', '/tf', '/clock'):
                 self.assertIn(t, counts, 'bag %s: no %s (has %s)' % (path, t, sorted(counts)))
-            self.assertGreaterEqual(counts['/gait_joint_targets'], ticks - 1, counts)
-            self.assertLessEqual(counts['/gait_joint_targets'], ticks + 1, counts)
+            self.assertGreaterEqual(counts['/joint_targets'], ticks - 1, counts)
+            self.assertLessEqual(counts['/joint_targets'], ticks + 1, counts)
 
             self.assertGreaterEqual(counts['/sim_node/ground_truth'], ticks - 1, counts)
-            self.assertEqual(info['/gait_joint_targets'].msg_type, 'sensor_msgs/JointState')
+            self.assertEqual(info['/joint_targets'].msg_type, 'sensor_msgs/JointState')
             self.assertEqual(info['/gait_node/state'].msg_type, 'omni_gait/GaitState')
             # From the first tick to the last, by the messages' own stamps (the recorder's receipt
             # times follow its /clock subscription, which may start a few ticks late).

@@ -2,6 +2,7 @@
 // input and the lock-step protocol. Waits use wall time.
 #include <gtest/gtest.h>
 #include <nav_msgs/Odometry.h>
+#include <omni_gait/Hold.h>
 #include <omni_gait/Push.h>
 #include <ros/ros.h>
 #include <rosgraph_msgs/Clock.h>
@@ -239,6 +240,54 @@ TEST(LockStep, WaitsForTheTargetsOfEachTick) {
   pub.publish(m);
   waitFor([] { return false; }, 0.3);
   EXPECT_NEAR(l.clock, t, 1e-9);
+  EXPECT_FALSE(l.fallen);
+}
+
+// ~hold_at_start and ~hold (sim_hold.test): the run stands at 0 until the first ~hold call, then
+// at the held period (its targets received) until the next; a hold not after the current period
+// is refused; ~hold 0 releases without a new hold.
+TEST(Hold, StandsAtTheHeldPeriodUntilTheNextHoldCall) {
+  Listener l;
+  ros::Publisher pub = l.nh.advertise<sensor_msgs::JointState>("joint_targets", 10);
+  ros::ServiceClient hold = l.nh.serviceClient<omni_gait::Hold>("sim_node/hold");
+  ASSERT_TRUE(hold.waitForExistence(ros::Duration(20.0)));
+  ASSERT_TRUE(waitFor([&] { return pub.getNumSubscribers() > 0; }, 20));
+  waitFor([] { return false; }, 0.5);
+  EXPECT_LE(l.clock, 0.0) << "held at the start: the first period has not run";
+  sensor_msgs::JointState m;
+  m.name = {"left_knee"};
+  m.position = {0.4007};
+  auto answer = [&](int ticks) {  // answers the published ticks with targets stamped at them
+    for (int k = 0; k < ticks; ++k) {
+      const double t = l.clock;
+      m.header.stamp = ros::Time(t);
+      pub.publish(m);
+      if (!waitFor([&] { return l.clock > t + 1e-6; }, 2)) return false;
+    }
+    return true;
+  };
+  omni_gait::Hold h;
+  h.request.tick = 3;
+  ASSERT_TRUE(hold.call(h));
+  EXPECT_TRUE(h.response.success) << h.response.message;
+  ASSERT_TRUE(waitFor([&] { return l.clock > 0.005; }, 5)) << "released: the first period runs";
+  ASSERT_TRUE(answer(2));
+  EXPECT_NEAR(l.clock, 0.03, 1e-9);
+  // Period 3's targets arrive: held there.
+  EXPECT_FALSE(answer(1)) << "period 3 is held";
+  EXPECT_NEAR(l.clock, 0.03, 1e-9);
+  h.request.tick = 2;  // not after the current period
+  ASSERT_TRUE(hold.call(h));
+  EXPECT_FALSE(h.response.success);
+  EXPECT_NE(h.response.message.find("not after the current control period 3"), std::string::npos) << h.response.message;
+  EXPECT_NEAR(l.clock, 0.03, 1e-9) << "a refused hold releases nothing";
+  h.request.tick = 0;  // release, no further hold
+  ASSERT_TRUE(hold.call(h));
+  EXPECT_TRUE(h.response.success) << h.response.message;
+  EXPECT_NE(h.response.message.find("released period 3"), std::string::npos) << h.response.message;
+  ASSERT_TRUE(waitFor([&] { return l.clock > 0.035; }, 5));
+  ASSERT_TRUE(answer(5));
+  EXPECT_NEAR(l.clock, 0.09, 1e-9);
   EXPECT_FALSE(l.fallen);
 }
 
