@@ -31,7 +31,7 @@ class Recorder(object):
         self.fallen_msgs = []
         self.done = threading.Event()
         self.error = None
-        self.relayed = []            # ticks relayed, in order
+        self.relayed = []            # ticks whose gait targets the run saw (the report's ticks_relayed), in order
         self.push_results = []
         self.command_log = []
         # Commands: effective from gait tick max(1, tick_of(at)); they are sent while the runner

@@ -13,7 +13,7 @@ calls on sim_node, which applies them from the period it is held at. The run sta
 due at tick 0 and 1 first) and ends held at the last tick. ~cmd_timeout is set to an hour so it
 never fires. The same scenario therefore gives the same gait ticks and the same physics: the report
 is identical from run to run except the wall-clock figures. (Before, every tick's targets went
-through the runner, which relayed them to sim_node: the same reports, about 1.5x slower.)
+through the runner, which relayed them to sim_node: the same reports, about 12 % slower.)
 
 Open loop: the ground truth goes into the report only, never to the gait.
 """
