@@ -49,6 +49,13 @@ def scenario(tmp, duration=5.0):
         'duration': duration, 'commands': [{'at': 0.0, 'walk_in_place': True}, {'at': 1.5, 'vx': 0.2}]})
 
 
+def push_scenario(tmp):
+    """Stepping in place for 6 s, a 1.5 N s forward push on the trunk at 4 s."""
+    return write(os.path.join(tmp, 'push.yaml'), {
+        'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
+        'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
+
+
 def bad_start(tmp):
     """START with Table I's step height C8 0.3: falls within 4 s (walk_probe, 0.7 forward after 1.5 s
     in place: C8 0.04-0.13 walks at 0.12-0.26 m/s, 0.14-0.3 falls but at 0.2)."""
@@ -425,9 +432,7 @@ class Spec(unittest.TestCase):
         without the map or with a value the feedback refuses is one error before anything runs."""
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_fb_')
-        push = write(os.path.join(tmp, 'push.yaml'), {
-            'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
-            'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
+        push = push_scenario(tmp)
         none = tune.no_overrides()
         d = dict(GOOD, scenarios=[{'file': push}])
         open_loop = tune.load_spec(write(os.path.join(tmp, 'ol.yaml'), d), none)
@@ -454,9 +459,7 @@ class Spec(unittest.TestCase):
         with the feedback off, or outside its range: one error naming the parameter."""
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_gains_')
-        push = write(os.path.join(tmp, 'push.yaml'), {
-            'duration': 6.0, 'commands': [{'at': 0.0, 'walk_in_place': True}],
-            'pushes': [{'at': 4.0, 'link': 'base_link', 'impulse': [1.5, 0.0, 0.0]}]})
+        push = push_scenario(tmp)
         none = tune.no_overrides()
         fb = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
         gains = {'feedback/hip_pitch/kp': {'low': 0.0, 'high': 1.0}, 'feedback/learn_strides': {'low': 5.0, 'high': 40.0}}
