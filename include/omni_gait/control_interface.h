@@ -15,25 +15,74 @@
 
 namespace omni_gait {
 
-/// p-norm ||v||_p = (|vx|^p + |vy|^p + |vphi|^p)^(1/p), computed scaled by max |v_i| so that
-/// huge finite inputs do not overflow. p > 0.
-/// The largest component's term is 1 and a zero component's 0, exactly what pow returns for
-/// them, without the call.
+namespace detail {
+
+/// True when 2p is an integer from 1 to 16 (p = 0.5, 1, 1.5, ..., 8; Table I's C21 = 3.5): the
+/// powers of eq. (20) need no pow.
+inline bool isHalfIntegerExponent(double p) {
+  const double twice = 2.0 * p;
+  return twice >= 1.0 && twice <= 16.0 && twice == std::floor(twice);
+}
+
+/// r^p [1] for r >= 0 and an exponent with isHalfIntegerExponent(p): r^floor(p) by binary
+/// powering (at most 3 squarings, each doubling the relative error, so within 4 ulp of pow),
+/// times sqrt(r) for a half-integer p. Exact where pow is: 1^p = 1 and 0^p = 0. The loop's length
+/// depends only on p (at most 4 rounds), not on r.
+inline double powHalfIntegerExponent(double r, double p) {
+  const int k = static_cast<int>(2.0 * p);
+  double result = (k & 1) ? std::sqrt(r) : 1.0;
+  double base = r;
+  for (int n = k >> 1; n != 0; n >>= 1) {
+    if (n & 1) result *= base;
+    base *= base;
+  }
+  return result;
+}
+
+/// r^p [1] for r >= 0 and p > 0: powHalfIntegerExponent() where it applies, pow otherwise.
+inline double powHalfInteger(double r, double p) {
+  return isHalfIntegerExponent(p) ? powHalfIntegerExponent(r, p) : std::pow(r, p);
+}
+
+/// The sum of eq. (20)'s terms, scaled by m = max |v_i| > 0: (|vx|/m)^p + (|vy|/m)^p +
+/// (|vphi|/m)^p, in [1, 3]. The largest component's term is 1 and a zero component's 0, exactly:
+/// without branches for an integer or half-integer p, and without pow calls for them otherwise.
+inline double pNormScaledSum(const Eigen::Vector3d& v, double m, double p) {
+  const double rx = std::fabs(v.x()) / m, ry = std::fabs(v.y()) / m, rz = std::fabs(v.z()) / m;
+  if (isHalfIntegerExponent(p)) {
+    return powHalfIntegerExponent(rx, p) + powHalfIntegerExponent(ry, p) + powHalfIntegerExponent(rz, p);
+  }
+  auto term = [&](double r) { return r == 1.0 ? 1.0 : r == 0.0 ? 0.0 : std::pow(r, p); };
+  return term(rx) + term(ry) + term(rz);
+}
+
+/// s^(1/p) for the scaled sum s of pNormScaledSum(): without pow for p = 1, 2 and 4.
+inline double pNormRoot(double s, double p) {
+  return p == 1.0 ? s : p == 2.0 ? std::sqrt(s) : p == 4.0 ? std::sqrt(std::sqrt(s)) : std::pow(s, 1.0 / p);
+}
+
+}  // namespace detail
+
+/// p-norm ||v||_p = (|vx|^p + |vy|^p + |vphi|^p)^(1/p), eq. (20), computed scaled by
+/// m = max |v_i| so that huge finite inputs do not overflow. p > 0. Without pow for the terms
+/// when p is an integer or a half-integer (detail::powHalfInteger), and for the root when p is
+/// 1, 2 or 4.
 inline double pNorm(const Eigen::Vector3d& v, double p) {
   const double m = v.cwiseAbs().maxCoeff();
   if (!(m > 0.0)) return 0.0;
-  auto term = [&](double a) {
-    const double r = std::fabs(a) / m;
-    return r == 1.0 ? 1.0 : r == 0.0 ? 0.0 : std::pow(r, p);
-  };
-  const double s = term(v.x()) + term(v.y()) + term(v.z());
-  return m * std::pow(s, 1.0 / p);
+  return m * detail::pNormRoot(detail::pNormScaledSum(v, m, p), p);
 }
 
 /// Gait velocity bound, eq. (20): V^ = V~ / ||V~||_C21 when that norm exceeds 1, else V~.
 /// V~ is the normalized gait velocity target (SI command divided by the maximum speeds).
+/// ||V~|| > 1 exactly when m > 1 or m^p s > 1 (m = max |V~_i|, s the scaled sum), so a target
+/// within the bound costs no root.
 inline Eigen::Vector3d boundVelocity(const Eigen::Vector3d& target, double p) {
-  const double n = pNorm(target, p);
+  const double m = target.cwiseAbs().maxCoeff();
+  if (!(m > 0.0)) return target;
+  const double s = detail::pNormScaledSum(target, m, p);
+  if (!(m > 1.0) && !(detail::powHalfInteger(m, p) * s > 1.0)) return target;
+  const double n = m * detail::pNormRoot(s, p);
   return n > 1.0 ? Eigen::Vector3d(target / n) : target;
 }
 

@@ -312,17 +312,23 @@ class GaitEngine {
     // Control Interface, eqs. (20)-(25), driven by the start/stop state machine (start_stop.h);
     // the p-norm bound (20) is computed again only when the command or C21 changed.
     motion_.step(c, dt, scale, rate, walk, options_.pure, [&]() -> const Eigen::Vector3d& {
-      if (!(last_target_ == raw_target_) || c.C21 != bounded_p_) {
-        raw_target_ = last_target_;
-        bounded_p_ = c.C21;
-        bounded_target_ = boundVelocity(raw_target_, c.C21);
-      }
+      if (!(last_target_ == raw_target_) || c.C21 != bounded_p_) rebound(c.C21);
       return bounded_target_;
     });
     return evaluate(dt);
   }
 
  private:
+  /// The p-norm bound (20) of the last valid command with p = C21, kept until either changes.
+  /// Out of line and cold: a tick whose command did not change (the common case) keeps its code
+  /// as it was without the bound (bench_engine: inlined, the fixed-command tick was up to 6 % and
+  /// the pure one 13 % slower at -O3 -march=native; out of line but not cold, the same at -O3).
+  [[gnu::noinline, gnu::cold]] void rebound(double p) {
+    raw_target_ = last_target_;
+    bounded_p_ = p;
+    bounded_target_ = boundVelocity(raw_target_, p);
+  }
+
   void advanceConfig(double dt) {
     if (transition_elapsed_ >= transition_time_) return;
     transition_elapsed_ = std::min(transition_time_, transition_elapsed_ + dt);

@@ -38,6 +38,56 @@ TEST(ControlInterface, BoundStaysInUnitCubeForAnyP) {
   }
 }
 
+// The pow-free powers of eq. (20) (integer and half-integer p up to 8) against libm's pow: within
+// 4 ulp of it for r in (0, 2), for every p the fast path takes; bit for bit pow for the others.
+TEST(ControlInterface, PowHalfIntegerMatchesPow) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (const double p : {0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.5, 7.5, 8.0}) {
+    double worst = 0.0;
+    for (int i = 0; i < 20000; ++i) {
+      const double r = i % 2 ? u(rng) : 1.0 + u(rng);
+      const double want = std::pow(r, p);
+      const double got = detail::powHalfInteger(r, p);
+      worst = std::max(worst, std::fabs(got - want) / want);
+    }
+    EXPECT_LT(worst, 4 * 2.2e-16) << "p = " << p;
+  }
+  for (const double p : {0.2, 2.7, 3.25, 8.5, 12.0, 40.0}) {
+    for (const double r : {0.1, 0.37, 0.999, 1.7}) EXPECT_EQ(detail::powHalfInteger(r, p), std::pow(r, p)) << p;
+  }
+  EXPECT_EQ(detail::powHalfInteger(0.0, 3.5), 0.0);
+}
+
+// Eq. (20) against its definition written with pow, on random targets and p: the same decision
+// (bounded or not) away from the norm's 1e-12 neighbourhood of 1, and the same bounded target.
+TEST(ControlInterface, BoundEq20MatchesTheDefinitionWithPow) {
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> u(-1.6, 1.6);
+  const double ps[] = {1.0, 1.5, 2.0, 2.7, 3.5, 4.0, 5.0, 9.3};
+  int bounded = 0, kept = 0;
+  for (int i = 0; i < 40000; ++i) {
+    Eigen::Vector3d v(u(rng), u(rng), u(rng));
+    if (i % 7 == 0) v.z() = 0.0;
+    const double p = ps[i % 8];
+    const double n = std::pow(std::pow(std::fabs(v.x()), p) + std::pow(std::fabs(v.y()), p) +
+                              std::pow(std::fabs(v.z()), p), 1.0 / p);
+    if (std::fabs(n - 1.0) < 1e-12) continue;
+    const Eigen::Vector3d b = boundVelocity(v, p);
+    if (n > 1.0) {
+      ++bounded;
+      EXPECT_LT((b - v / n).cwiseAbs().maxCoeff(), 4e-16) << v.transpose() << " p " << p;
+      EXPECT_NEAR(pNorm(b, p), 1.0, 1e-15);
+    } else {
+      ++kept;
+      EXPECT_EQ(b, v) << "within the bound: unchanged";
+    }
+    EXPECT_NEAR(pNorm(v, p), n, 4e-16 * n);
+  }
+  EXPECT_GT(bounded, 10000);
+  EXPECT_GT(kept, 1000);
+}
+
 TEST(ControlInterface, SlewEqs21To23) {
   const GaitConfig c;  // C22 = 0.0085, C23 = 0.01, C24 = 0.009
   const Eigen::Vector3d V(0.1, 0.2, -0.3);
