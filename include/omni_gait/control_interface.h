@@ -45,8 +45,9 @@ inline double powHalfInteger(double r, double p) {
 }
 
 /// The sum of eq. (20)'s terms, scaled by m = max |v_i| > 0: (|vx|/m)^p + (|vy|/m)^p +
-/// (|vphi|/m)^p, in [1, 3]. The largest component's term is 1 and a zero component's 0, exactly:
-/// without branches for an integer or half-integer p, and without pow calls for them otherwise.
+/// (|vphi|/m)^p, in [1, 3]. The largest component's term is 1 and a zero component's 0, exactly.
+/// Branch-free and without pow for an integer or half-integer p; for any other p, pow for each
+/// term but those two.
 inline double pNormScaledSum(const Eigen::Vector3d& v, double m, double p) {
   const double rx = std::fabs(v.x()) / m, ry = std::fabs(v.y()) / m, rz = std::fabs(v.z()) / m;
   if (isHalfIntegerExponent(p)) {
