@@ -1,8 +1,9 @@
 # Servo model of sim_node (src/sim/servo.h documents the equations). `default` applies to every
 # joint; `roles` override the joints of a role on both sides (hip_yaw, hip_roll, hip_pitch, knee,
 # ankle_pitch, ankle_roll, shoulder_pitch, shoulder_roll, elbow: the robot layer finds them through
-# the robot description's joint_names); `preset` (if set) is applied on top to the joints with a leg
-# role; `joints` override single joints by URDF joint name (an unknown name is an error).
+# the robot description's joint_names); `preset` (if set) is applied on top: its keys to the joints
+# with a leg role, its own `roles:` to the joints of those roles; `joints` override single joints by
+# URDF joint name (an unknown name is an error).
 # Compliance margin and slope are in Dynamixel units of 300/1024 deg (0.00511 rad); punch in
 # 1/1023 of full torque. Choose the stiff preset with the node parameter ~servo_preset:=stiff.
 default:                   # MX-106 at 14.8 V, at the paper's compliance slope 32 (sources: src/sim/servo.h)
@@ -27,6 +28,9 @@ presets:
     compliance_margin: 0
   compliant:               # the paper's setting, as the default
     compliance_slope: 32
+  stiff_knees:             # the knees at slope 8 (full duty 2.3 deg beyond the margin), every other servo as the default: the paper found serial legs needed stiffer servos; with it the shipped set walks backward (README "Walking in simulation")
+    roles:
+      knee: {compliance_slope: 8}
 roles:                     # arms: MX-64 at 14.8 V (e-manual 7.3 N m, 78 rpm; BAM M3 friction and armature)
   shoulder_pitch: {stall_torque: 7.3, no_load_speed: 8.17, armature: 0.0112, coulomb_friction: 0.102, viscous_friction: 0.0006, load_friction: 0.152}
   shoulder_roll:  {stall_torque: 7.3, no_load_speed: 8.17, armature: 0.0112, coulomb_friction: 0.102, viscous_friction: 0.0006, load_friction: 0.152}

@@ -217,6 +217,17 @@ def feedback_on(gait):
     return isinstance(fb, dict) and fb.get('enabled') == 1
 
 
+def _servo_entries(servo):
+    """Every map of servo parameters in a servo file's dict other than its default: each role's,
+    each joint's, each preset's, and each role's within a preset's own `roles:`."""
+    for section in ('roles', 'joints', 'presets'):
+        for entry in (servo.get(section) or {}).values():
+            yield entry
+    for preset in (servo.get('presets') or {}).values():
+        for entry in (preset.get('roles') or {}).values():
+            yield entry
+
+
 def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
     """Writes the servo file (the robot's, config/servo.yaml by default, with the scenario's servo
     overrides), the gait config (gait_config with the scenario's gait_params) and the simulator
@@ -231,18 +242,16 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
             servo['preset'] = v
             continue
         servo.setdefault('default', {})[k] = v
-        for section in ('roles', 'joints', 'presets'):
-            for entry in (servo.get(section) or {}).values():
-                if k in entry:
-                    entry[k] = v
+        for entry in _servo_entries(servo):
+            if k in entry:
+                entry[k] = v
     for k, f in (scenario.get('servo_scale') or {}).items():   # every servo's value times f
         if k not in (servo.get('default') or {}):
             raise ScenarioError('servo_scale.%s: %s\'s default has no %s to scale' % (k, os.path.basename(robot.servo), k))
         servo['default'][k] *= f
-        for section in ('roles', 'joints', 'presets'):
-            for entry in (servo.get(section) or {}).values():
-                if k in entry:
-                    entry[k] *= f
+        for entry in _servo_entries(servo):
+            if k in entry:
+                entry[k] *= f
     servo_path = os.path.join(tmp, 'servo.yaml')
     with open(servo_path, 'w') as f:
         yaml.safe_dump(servo, f)

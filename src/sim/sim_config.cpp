@@ -71,6 +71,26 @@ bool readScalarMap(const YAML::Node& n, const std::string& where,
   return true;
 }
 
+/// A map of joint role -> servo parameters (`roles:`, also inside a preset); a key that is not a
+/// joint role is an error.
+bool readRoleMaps(const YAML::Node& n, const std::string& where,
+                  std::map<std::string, std::map<std::string, double>>* out, std::string* error) {
+  if (!n.IsMap()) {
+    *error = where + ": expected a map of joint roles";
+    return false;
+  }
+  for (const auto& r : n) {
+    const std::string name = r.first.as<std::string>();
+    if (!isJointRole(name)) {
+      *error = where + "/" + name + ": not a joint role (" + jointRoleList() +
+               "; a single joint goes under joints: by its URDF name)";
+      return false;
+    }
+    if (!readScalarMap(r.second, where + "/" + name, &(*out)[name], error)) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 const std::vector<std::string>& simScalarKeys() {
@@ -129,6 +149,15 @@ bool ServoConfig::paramsFor(const std::string& joint, const std::string& role, S
       return false;
     }
     for (const auto& kv : it->second) setServoScalar(&p, kv.first, kv.second);
+  }
+  if (!preset.empty()) {
+    auto pr = preset_roles.find(preset);
+    if (pr != preset_roles.end()) {
+      auto r = pr->second.find(role);
+      if (!role.empty() && r != pr->second.end()) {
+        for (const auto& kv : r->second) setServoScalar(&p, kv.first, kv.second);
+      }
+    }
   }
   auto jt = joints.find(joint);
   if (jt != joints.end()) {
@@ -193,20 +222,24 @@ bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* err
     if (root["presets"]) {
       for (const auto& p : root["presets"]) {
         const std::string name = p.first.as<std::string>();
-        if (!readScalarMap(p.second, path + ": presets/" + name, &c.presets[name], error)) return false;
-      }
-    }
-    if (root["roles"]) {
-      for (const auto& r : root["roles"]) {
-        const std::string name = r.first.as<std::string>();
-        if (!isJointRole(name)) {
-          *error = path + ": roles/" + name + ": not a joint role (" + jointRoleList() +
-                   "; a single joint goes under joints: by its URDF name)";
+        const std::string where = path + ": presets/" + name;
+        if (!p.second.IsMap()) {
+          *error = where + ": expected a map";
           return false;
         }
-        if (!readScalarMap(r.second, path + ": roles/" + name, &c.roles[name], error)) return false;
+        // A preset's scalar keys act on the leg roles; its own `roles:` on the roles it names.
+        YAML::Node scalars(YAML::NodeType::Map);
+        for (const auto& kv : p.second) {
+          if (kv.first.as<std::string>() == "roles") {
+            if (!readRoleMaps(kv.second, where + "/roles", &c.preset_roles[name], error)) return false;
+          } else {
+            scalars[kv.first] = kv.second;
+          }
+        }
+        if (!readScalarMap(scalars, where, &c.presets[name], error)) return false;
       }
     }
+    if (root["roles"] && !readRoleMaps(root["roles"], path + ": roles", &c.roles, error)) return false;
     if (root["joints"]) {
       for (const auto& j : root["joints"]) {
         const std::string name = j.first.as<std::string>();

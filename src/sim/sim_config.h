@@ -69,11 +69,14 @@ struct ServoConfig {
   /// overrides, for the joints of that role on both sides
   std::map<std::string, std::map<std::string, double>> roles;
   std::map<std::string, std::map<std::string, double>> joints;   ///< URDF joint name -> overrides
-  std::string preset;  ///< preset applied to the joints with a leg role on top ("" = none)
+  /// preset -> role -> overrides: a preset's own `roles:` map, for the joints of the roles it names
+  std::map<std::string, std::map<std::string, std::map<std::string, double>>> preset_roles;
+  std::string preset;  ///< preset applied on top ("" = none)
 
   /// Parameters of URDF joint `joint` whose role is `role` ("": none): defaults, then the role's
-  /// overrides, then the preset (leg roles only), then the joint's overrides. Unknown keys and
-  /// roles are caught by load; returns false with `*error` on an unknown preset.
+  /// overrides, then the preset (its scalar keys on the leg roles, its `roles:` entries on the
+  /// roles they name), then the joint's overrides. Unknown keys and roles are caught by load;
+  /// returns false with `*error` on an unknown preset.
   bool paramsFor(const std::string& joint, const std::string& role, ServoParams* out, std::string* error) const;
 };
 
@@ -87,8 +90,9 @@ bool setServoScalar(ServoParams* p, const std::string& key, double v);
 /// Loads config/sim.yaml (keys as in SimConfig; `obstacles` a list of {name, size, pose};
 /// `start_positions` a map). Missing keys keep the defaults; unknown keys are an error.
 bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error);
-/// Loads config/servo.yaml: `default`, `presets`, `roles`, `joints` maps, optional `preset`; a key
-/// of `roles` that is not a joint role is an error (the names under `joints` are the URDF's and
+/// Loads config/servo.yaml: `default`, `presets`, `roles`, `joints` maps, optional `preset`; a
+/// preset may hold a `roles:` map of its own; a key of a `roles` map that is not a joint role is
+/// an error (the names under `joints` are the URDF's and
 /// are checked by Simulator::create).
 bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* error);
 

@@ -8,6 +8,9 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <utility>
+#include <vector>
 #include <set>
 
 #include "sim_fixture.h"
@@ -158,6 +161,26 @@ TEST(AnyRobot, ServoSettingsByRoleThenPresetThenJoint) {
   EXPECT_EQ(s->jointRole(s->jointIndex("r_ankle_roll_joint")), "ankle_roll");
 }
 
+TEST(AnyRobot, APresetsOwnRolesReachOnlyThoseRoles) {
+  // config/servo.yaml's stiff_knees preset on the KidSize robot: slope 8 on both knees (LKnee,
+  // r_knee_joint), every other joint as without the preset (legs 32, arms 32 with their MX-64
+  // stall torque), and an override by URDF name still on top of it.
+  ServoConfig sc = projectServoConfig();
+  sc.preset = "stiff_knees";
+  sc.joints["LKnee"]["compliance_slope"] = 16;
+  auto s = kidsize(sc);
+  int knees = 0;
+  for (int j = 0; j < s->numJoints(); ++j) {
+    const std::string& n = s->jointName(j);
+    const ServoParams& p = s->servo(j).params();
+    const bool knee = s->jointRole(j) == "knee";
+    knees += knee;
+    EXPECT_EQ(p.compliance_slope, n == "LKnee" ? 16.0 : knee ? 8.0 : 32.0) << n;
+    EXPECT_EQ(p.compliance_margin, 1.0) << n;
+  }
+  EXPECT_EQ(knees, 2);
+}
+
 TEST(AnyRobot, UnknownServoJointOrRoleIsOneClearError) {
   ServoConfig sc = servoConfig("config/kidsize_servo.yaml");
   sc.joints["left_knee"]["backlash"] = 0.01;  // a canonical name, not this URDF's
@@ -177,6 +200,19 @@ TEST(AnyRobot, UnknownServoJointOrRoleIsOneClearError) {
   ServoConfig bad;
   EXPECT_FALSE(loadServoConfig(path, &bad, &error));
   EXPECT_NE(error.find("roles/kne: not a joint role (hip_yaw, hip_roll, hip_pitch, knee"), std::string::npos) << error;
+  // The same inside a preset's own roles, and a preset's roles that are no map.
+  for (const auto& [body, want] : std::vector<std::pair<std::string, std::string>>{
+           {"presets:\n  soft:\n    roles:\n      kne: {backlash: 0.01}\n", "presets/soft/roles/kne: not a joint role"},
+           {"presets:\n  soft:\n    roles: 3\n", "presets/soft/roles: expected a map of joint roles"},
+           {"presets:\n  soft:\n    roles:\n      knee: {slope: 8}\n", "presets/soft/roles/knee: unknown servo parameter 'slope'"}}) {
+    std::FILE* f = std::fopen(path, "w");
+    ASSERT_TRUE(f);
+    std::fputs(body.c_str(), f);
+    std::fclose(f);
+    EXPECT_FALSE(loadServoConfig(path, &bad, &error)) << body;
+    EXPECT_NE(error.find(want), std::string::npos) << error;
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+  }
   unlink(path);
 }
 
