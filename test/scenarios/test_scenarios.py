@@ -131,28 +131,29 @@ class Walk(unittest.TestCase):
         self.assertFalse(r['fell'], 'backward: fell at %s s' % r['fall_time'])
         self.assertLess(seg['steady']['vx'], 0.02, 'backward: walks forward at %.3f m/s' % seg['steady']['vx'])
 
-    def test_backward_with_stiff_knees_in_process(self):
-        """Backward is reached with the knees' servos stiffer (config/servo.yaml's preset
-        stiff_knees: slope 8 on the knees only), the shipped gait set unchanged:
-        backward_stiff_knees.yaml, -0.12 m/s for 30 s, walks backward at >= 60 % of it without a
-        fall (measured: -0.087 m/s steady; the max_velocity calibration is the default servos').
-        The same command without the preset (backward.yaml) steps in place, so it is the knees."""
+    def test_backward_the_knees_are_the_cause_in_process(self):
+        """One factor, the knees' compliance: the set tuned with every servo at slope 32
+        (config/nimbro_op_sim_compliant.yaml, the shipped set before the knees were made stiffer),
+        -0.12 m/s for 30 s. With the robot's default servos (knees at slope 8, backward.yaml) it walks
+        backward at >= 60 % of the command without a fall (measured -0.087 m/s steady); with the
+        knees at 32 too (preset compliant, backward_compliant_knees.yaml) it steps in place."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_knees_')
         steady = {}
-        for name in ('backward_stiff_knees', 'backward'):
+        for name in ('backward', 'backward_compliant_knees'):
             report = os.path.join(tmp, name + '.json')
-            p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process')
+            p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process',
+                       '--config', os.path.join(PKG, 'config', 'nimbro_op_sim_compliant.yaml'))
             self.assertEqual(p.returncode, 0, '%s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
             with open(report) as f:
                 r = json.load(f)
             seg = r['segments'][1]
             steady[name] = seg['steady']['vx']
-            print('%s: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
+            print('%s, nimbro_op_sim_compliant.yaml: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
                 name, seg['steady']['vx'], seg['achieved']['vx'], r['fell']))
             self.assertFalse(r['fell'], '%s: fell at %s s' % (name, r['fall_time']))
             self.assertAlmostEqual(r['sim_time'], 32.0, places=6)
-        self.assertLessEqual(steady['backward_stiff_knees'], -0.6 * 0.12)
-        self.assertGreater(steady['backward'], -0.03, 'the default servos now walk backward: update the README')
+        self.assertLessEqual(steady['backward'], -0.6 * 0.12)
+        self.assertGreater(steady['backward_compliant_knees'], -0.03)
 
     def test_left(self):
         self.check(*self.CASES[2])

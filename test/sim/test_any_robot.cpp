@@ -161,24 +161,44 @@ TEST(AnyRobot, ServoSettingsByRoleThenPresetThenJoint) {
   EXPECT_EQ(s->jointRole(s->jointIndex("r_ankle_roll_joint")), "ankle_roll");
 }
 
-TEST(AnyRobot, APresetsOwnRolesReachOnlyThoseRoles) {
-  // config/servo.yaml's stiff_knees preset on the KidSize robot: slope 8 on both knees (LKnee,
-  // r_knee_joint), every other joint as without the preset (legs 32, arms 32 with their MX-64
-  // stall torque), and an override by URDF name still on top of it.
+TEST(AnyRobot, KneesStifferByRoleAndAPresetsOwnRolesReachOnlyThoseRoles) {
+  // config/servo.yaml on the KidSize robot: its knee role (slope 8) reaches both knees (LKnee,
+  // r_knee_joint), every other joint keeps the default's 32 (arms with their MX-64 stall torque).
   ServoConfig sc = projectServoConfig();
-  sc.preset = "stiff_knees";
+  {
+    auto s = kidsize(sc);
+    int knees = 0;
+    for (int j = 0; j < s->numJoints(); ++j) {
+      const bool knee = s->jointRole(j) == "knee";
+      knees += knee;
+      EXPECT_EQ(s->servo(j).params().compliance_slope, knee ? 8.0 : 32.0) << s->jointName(j);
+    }
+    EXPECT_EQ(knees, 2);
+  }
+  // The preset `compliant` (slope 32 on every leg role) is applied after the roles: the knees at 32.
+  sc.preset = "compliant";
+  {
+    auto s = kidsize(sc);
+    for (int j = 0; j < s->numJoints(); ++j)
+      EXPECT_EQ(s->servo(j).params().compliance_slope, 32.0) << s->jointName(j);
+  }
+  // A preset's own roles: slope 12 on the hip pitch joints only, and an override by URDF name
+  // still on top of the role and the preset.
+  sc.preset_roles["hips"]["hip_pitch"]["compliance_slope"] = 12;
+  sc.presets["hips"];
+  sc.preset = "hips";
   sc.joints["LKnee"]["compliance_slope"] = 16;
   auto s = kidsize(sc);
-  int knees = 0;
+  int hips = 0;
   for (int j = 0; j < s->numJoints(); ++j) {
     const std::string& n = s->jointName(j);
     const ServoParams& p = s->servo(j).params();
-    const bool knee = s->jointRole(j) == "knee";
-    knees += knee;
-    EXPECT_EQ(p.compliance_slope, n == "LKnee" ? 16.0 : knee ? 8.0 : 32.0) << n;
+    const std::string& role = s->jointRole(j);
+    hips += role == "hip_pitch";
+    EXPECT_EQ(p.compliance_slope, n == "LKnee" ? 16.0 : role == "knee" ? 8.0 : role == "hip_pitch" ? 12.0 : 32.0) << n;
     EXPECT_EQ(p.compliance_margin, 1.0) << n;
   }
-  EXPECT_EQ(knees, 2);
+  EXPECT_EQ(hips, 2);
 }
 
 TEST(AnyRobot, UnknownServoJointOrRoleIsOneClearError) {

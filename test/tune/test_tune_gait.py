@@ -664,6 +664,60 @@ class Spec(unittest.TestCase):
                           'min_max_velocity (x >= 0.25); the top score #0 (0.8000) reaches only x 0.200', text)
 
 
+    def test_randomize_servo_scale_draws_factors_that_keep_the_knees_stiffer(self):
+        """randomize.servo_scale: a factor per robot drawn from the range, the same for the same
+        parameters, drawn after each robot's other draws (a spec without it draws the same robots as
+        before it existed);
+        the merged servo file scales every servo's value, so the knee role keeps its 4x stiffer
+        slope; a factor <= 0 or an unknown servo key is one error naming the field."""
+        import yaml
+        from omni_gait.scenario import write_merged_configs
+        tune = load_tune()
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_scale_')
+        none = tune.no_overrides()
+        rnd = {'draws': 3, 'seed': 7, 'servo': {'latency': [0.004, 0.012]}, 'sim': {'mu': [0.5, 1.0]},
+               'masses': 0.1, 'trunk_com': 0.01}
+        plain = tune.load_spec(write(os.path.join(tmp, 'plain.yaml'), dict(GOOD, randomize=rnd)), none)
+        scaled = tune.load_spec(write(os.path.join(tmp, 'scaled.yaml'), dict(
+            GOOD, randomize=dict(rnd, servo_scale={'compliance_slope': [0.5, 2.0]}))), none)
+        params = {'C17': 0.04}
+        a, b = tune.draw_robots(plain, params), tune.draw_robots(scaled, params)
+        self.assertEqual(b, tune.draw_robots(scaled, params))
+        self.assertNotEqual(b, tune.draw_robots(scaled, {'C17': 0.041}))
+        factors = [r['servo_scale']['compliance_slope'] for r in b[1:]]
+        print('compliance_slope factors %s' % factors)
+        self.assertTrue(all(0.5 <= f <= 2.0 for f in factors))
+        self.assertEqual(len(set(factors)), 3)
+        self.assertEqual(a[:2], [b[0], dict(b[1], servo_scale={})])   # a robot's factors come after its other draws
+        # Without servo_scale the draws are the ones before it existed: stage b's pick
+        # (tune/results/nimbro_op_sim_robust_b_summary.json) drew these robots.
+        with open(os.path.join(PKG, 'tune', 'results', 'nimbro_op_sim_robust_b_summary.json')) as f:
+            best = json.load(f)['best']
+        spec_b = {'randomize': {'draws': 3, 'include_nominal': True, 'seed': 7, 'servo_scale': {},
+                                'servo': {'compliance_slope': [22, 48], 'latency': [0.004, 0.014], 'backlash': [0.003, 0.009]},
+                                'voltage': [12.0, 14.8], 'sim': {'mu': [0.45, 1.1]}, 'floor_tilt': 0.01745,
+                                'masses': 0.12, 'trunk_com': 0.01}}
+        keys = ('name', 'servo', 'servo_scale', 'sim', 'urdf_edit')
+        self.assertEqual([{k: r.get(k) for k in keys} for r in tune.draw_robots(spec_b, best['params'])],
+                         [{k: r.get(k) for k in keys} for r in best['scenarios']['_robots']])
+        # The merged servo file of a robot: the knees (config/servo.yaml's role, slope 8) and every
+        # other servo (32) times the factor.
+        sc = tune.robot_scenario(scaled['scenarios'][0]['scenario'], b[1])
+        servo_path = write_merged_configs(tmp, PKG, sc, START)[0]
+        with open(servo_path) as f:
+            merged = yaml.safe_load(f)
+        self.assertAlmostEqual(merged['default']['compliance_slope'], 32 * factors[0], places=12)
+        self.assertAlmostEqual(merged['roles']['knee']['compliance_slope'], 8 * factors[0], places=12)
+        for bad, field in (({'compliance_slope': [0.0, 1.0]}, 'randomize.servo_scale.compliance_slope: factors must be > 0'),
+                           ({'slope': [0.5, 1.0]}, 'randomize.servo_scale.slope: unknown servo parameter'),
+                           ({'compliance_slope': [1.5, 1.0]}, 'randomize.servo_scale.compliance_slope'),
+                           ([0.5, 1.0], 'randomize.servo_scale: expected a mapping')):
+            with self.assertRaises(tune.SpecError) as e:
+                tune.load_spec(write(os.path.join(tmp, 'bad.yaml'), dict(GOOD, randomize=dict(rnd, servo_scale=bad))), none)
+            self.assertIn(field, str(e.exception))
+            self.assertNotIn('\n', str(e.exception))
+
+
 if __name__ == '__main__':
     import rostest
     which = sys.argv[1] if len(sys.argv) > 1 and not sys.argv[1].startswith('-') else 'spec'

@@ -24,7 +24,10 @@ Spec (YAML; relative paths are relative to the spec file):
       include_nominal: true              #   also the robot as it is (default true)
       score: worst                       #   or quantile (with quantile: 0.25): how the robots combine
       seed: 7                            #   a trial's robots come from this seed and its parameters
-      servo: {compliance_slope: [28, 36], latency: [0.004, 0.012], backlash: [0.003, 0.009]}
+      servo: {latency: [0.004, 0.012], backlash: [0.003, 0.009]}   # absolute: every servo gets the
+                                         #   drawn value (roles' and presets' own values too)
+      servo_scale: {compliance_slope: [0.69, 1.5]}   # factors: every servo's value times the drawn
+                                         #   factor, so per-role differences (stiffer knees) stay
       voltage: [12.0, 14.8]              #   supply [V]: stall torque and no-load speed (MX-106 e-manual)
       sim: {mu: [0.5, 1.0]}              #   uniform ranges of config/sim.yaml scalars
       floor_tilt: 0.01745                #   floor tilted up to this [rad] in a random direction
@@ -75,8 +78,8 @@ TOP_KEYS = ('study', 'urdf', 'robot', 'servo_config', 'storage', 'start_config',
             'verify_candidates', 'min_max_velocity', 'early_stop', 'output')
 AXIS_KEY = {'x': 'vx', 'y': 'vy', 'phi': 'wz'}
 CALIBRATION_IN_PLACE, CALIBRATION_WALK = 2.0, 6.0   # [s] stepping in place, then gait velocity 1
-RANDOMIZE_KEYS = ('draws', 'include_nominal', 'score', 'quantile', 'seed', 'servo', 'voltage', 'sim', 'floor_tilt',
-                  'masses', 'trunk_com')
+RANDOMIZE_KEYS = ('draws', 'include_nominal', 'score', 'quantile', 'seed', 'servo', 'servo_scale', 'voltage', 'sim',
+                  'floor_tilt', 'masses', 'trunk_com')
 
 
 class SpecError(Exception):
@@ -433,6 +436,15 @@ def load_randomize(r, s, pkg, robot):
         if k not in keys:
             raise SpecError('randomize.servo.%s: unknown servo parameter (known: %s)' % (k, ', '.join(keys)))
         out['servo'][k] = _range(v, 'randomize.servo.' + k)
+    out['servo_scale'] = {}
+    if not isinstance(r.get('servo_scale') or {}, dict):
+        raise SpecError('randomize.servo_scale: expected a mapping of servo parameter: [low, high] factors')
+    for k, v in (r.get('servo_scale') or {}).items():
+        if k not in keys:
+            raise SpecError('randomize.servo_scale.%s: unknown servo parameter (known: %s)' % (k, ', '.join(keys)))
+        out['servo_scale'][k] = _range(v, 'randomize.servo_scale.' + k)
+        if out['servo_scale'][k][0] <= 0.0:
+            raise SpecError('randomize.servo_scale.%s: factors must be > 0, got %r' % (k, out['servo_scale'][k][0]))
     out['voltage'] = _range(r['voltage'], 'randomize.voltage', 10.0, 16.0) if 'voltage' in r else None
     out['sim'] = {}
     for k, v in (r.get('sim') or {}).items():
@@ -444,6 +456,9 @@ def load_randomize(r, s, pkg, robot):
     sc = dict(s['scenarios'][0]['scenario'])
     for end in (0, 1):
         sc['servo'] = dict(s['scenarios'][0]['scenario']['servo'], **{k: v[end] for k, v in out['servo'].items()})
+        sc['servo_scale'] = dict(s['scenarios'][0]['scenario'].get('servo_scale') or {})
+        for k, v in out['servo_scale'].items():
+            sc['servo_scale'][k] = sc['servo_scale'].get(k, 1.0) * v[end]
         sc['sim'] = dict(s['scenarios'][0]['scenario'].get('sim') or {}, **{k: v[end] for k, v in out['sim'].items()})
         if out['floor_tilt']:
             sc['sim']['floor_tilt_x'] = out['floor_tilt']
