@@ -10,7 +10,7 @@ urdf: ../urdf/kidsize.urdf
 robot: ../urdf/kidsize.yaml
 servo_config: ../config/kidsize_servo.yaml
 storage: kidsize.db                  # SQLite next to this file (git-ignored)
-start_config: ../config/nimbro_op_sim.yaml   # the project robot's shipped set (C1-C27 are in units of the leg)
+start_config: ../config/nimbro_op_sim_compliant.yaml   # the project robot's shipped set then (C1-C27 are in units of the leg)
 parameters:
   C2:  {low: 0.04, high: 0.15, why: "halt leg roll: stance width"}
   C3:  {low: -0.06, high: 0.08, why: "halt leg pitch: trunk over the feet"}

@@ -10,7 +10,8 @@
 # 3.2 against 3.2 and 2.9). Three push times do not cover the worst phase: the shipped gains stay.
 study: nimbro_op_sim_feedback
 storage: nimbro_op_sim_feedback.db   # SQLite next to this file (git-ignored)
-start_config: ../config/nimbro_op_sim.yaml
+start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then, on its servos:
+servo: {preset: compliant}            # every servo at slope 32, the knees too, as when this search ran
 feedback: ../config/feedback_sagittal.yaml
 parameters:
   feedback/hip_pitch/kp:      {low: 0.0, high: 1.0, why: "hip pitch from the fused pitch deviation"}

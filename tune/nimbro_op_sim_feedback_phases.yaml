@@ -11,7 +11,8 @@
 # against the hand-picked 2.7, 2.5, 3.1, 3.1: not better. The shipped gains stay.
 study: nimbro_op_sim_feedback_phases
 storage: nimbro_op_sim_feedback_phases.db   # SQLite next to this file (git-ignored)
-start_config: ../config/nimbro_op_sim.yaml
+start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then, on its servos:
+servo: {preset: compliant}            # every servo at slope 32, the knees too, as when this search ran
 feedback: ../config/feedback_sagittal.yaml
 parameters:
   feedback/hip_pitch/kp:      {low: 0.0, high: 1.0, why: "hip pitch from the fused pitch deviation"}

@@ -1,3 +1,6 @@
+# Ran before the robot's knees were made stiffer (every servo at slope 32 then; config/servo.yaml now gives
+# the knees slope 8, so this spec's nominal robot differs from the one searched; its absolute
+# randomize.servo.compliance_slope sets the knees too). The current stage: nimbro_op_sim_robust_c.yaml.
 # tune_gait spec, first stage of the robust search (the second: tune/nimbro_op_sim_robust_b.yaml) with the honest physics
 # (exact solver, MX-106 servo figures with backlash and load-dependent friction, the 10 rad/s and
 # URDF joint speed bounds): omnidirectional walking, full-speed backward, starts and stops with

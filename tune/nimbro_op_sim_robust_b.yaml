@@ -1,3 +1,6 @@
+# Ran before the robot's knees were made stiffer (every servo at slope 32 then; config/servo.yaml now gives
+# the knees slope 8, so this spec's nominal robot differs from the one searched; its absolute
+# randomize.servo.compliance_slope sets the knees too). The current stage: nimbro_op_sim_robust_c.yaml.
 # tune_gait spec of the shipped parameter set config/nimbro_op_sim.yaml with the honest physics,
 # second stage: the first stage (tune/nimbro_op_sim_robust_a.yaml, 140 trials) found no set that walks
 # backward (every set without a fall moved forward at 0.02-0.07 m/s when commanded -0.12 m/s: the

@@ -63,7 +63,7 @@ randomize:                           # the honest-physics issue's ranges, a litt
   floor_tilt: 0.01745                # up to 1 deg [rad]
   masses: 0.12                       # each link's mass x U(0.88, 1.12)
   trunk_com: 0.01                    # [m]
-trials: 100
+trials: 220
 warm_start: {study: nimbro_op_sim_robust_b, storage: nimbro_op_sim_robust_b.db, best: 20}
 workers: 2
 backend: in-process

@@ -5,7 +5,7 @@
 #   source scripts/env.sh && rosrun omni_gait tune_gait tune/nimbro_op_sim_stiff.yaml
 study: nimbro_op_sim_stiff
 storage: nimbro_op_sim_stiff.db
-start_config: ../config/nimbro_op_sim.yaml   # the shipped set (from tune/nimbro_op_sim_robust_b.yaml)
+start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then (from tune/nimbro_op_sim_robust_b.yaml)
 servo: {preset: stiff}
 parameters:
   C1:  {low: 0.04, high: 0.12, why: "halt leg extension: knee bend"}

@@ -4,7 +4,8 @@
 #   source scripts/env.sh && rosrun omni_gait tune_gait tune/nimbro_op_sim_terrain.yaml
 study: nimbro_op_sim_terrain
 storage: nimbro_op_sim_terrain.db
-start_config: ../config/nimbro_op_sim.yaml   # the shipped set (from tune/nimbro_op_sim_robust_b.yaml)
+start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then (from tune/nimbro_op_sim_robust_b.yaml)
+servo: {preset: compliant}            # every servo at slope 32, the knees too, as when this search ran
 parameters:
   C1:  {low: 0.04, high: 0.12, why: "halt leg extension: knee bend"}
   C2:  {low: 0.04, high: 0.15, why: "halt leg roll: stance width"}

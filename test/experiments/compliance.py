@@ -4,13 +4,16 @@ the push envelope (largest impulse survived over six phases of stepping in place
 the tracking error, heating (sum of the leg motors' squared torque per metre walked, a copper-loss
 proxy) and gear shock (the largest leg motor torque rate within 50 ms after a touch-down).
 
-  /usr/bin/python3 test/experiments/compliance.py --compliant config/nimbro_op_sim.yaml \
-      --stiff config/nimbro_op_sim_stiff.yaml [--speed 0.2] [--json F]
-The stiff runs use the servo preset `stiff` (slope 4, margin 0). Walking metrics: forward at --speed
+  /usr/bin/python3 test/experiments/compliance.py [--compliant config/nimbro_op_sim_compliant.yaml]
+      [--compliant-preset compliant] --stiff config/nimbro_op_sim_stiff.yaml [--speed 0.2] [--json F]
+The compliant runs use the servo preset --compliant-preset (default `compliant`: slope 32 on every
+leg servo, the knees too; '' for the robot's default servos, whose knees are at slope 8), the stiff
+runs the preset `stiff` (slope 4, margin 0). Walking metrics: forward at --speed
 m/s (the config's max_velocity maps it to gait velocity) for 20 s after 2 s in place.
 """
 import argparse
 import json
+import os
 import sys
 import types
 
@@ -50,7 +53,8 @@ def envelope(config, preset, a):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument('--compliant', default=probe.CONFIG)
+    ap.add_argument('--compliant', default=os.path.join(probe.PKG, 'config', 'nimbro_op_sim_compliant.yaml'))
+    ap.add_argument('--compliant-preset', default='compliant')
     ap.add_argument('--stiff', required=True)
     ap.add_argument('--speed', type=float, default=0.2)
     ap.add_argument('--phases', type=int, default=6)
@@ -61,8 +65,8 @@ def main():
     ap.add_argument('--json', default='')
     a = ap.parse_args()
     result = {}
-    for name, config, preset in (('compliant', a.compliant, ''), ('stiff', a.stiff, 'stiff')):
-        print('%s (%s%s):' % (name, config, ', preset stiff' if preset else ''), flush=True)
+    for name, config, preset in (('compliant', a.compliant, a.compliant_preset), ('stiff', a.stiff, 'stiff')):
+        print('%s (%s%s):' % (name, config, ', preset ' + preset if preset else ''), flush=True)
         w = walking(config, preset, a.speed)
         print('  forward %.2f m/s: fell %s, heating %.1f N^2 m^2 s/m, gear shock mean %.0f max %.0f N m/s' % (
             a.speed, w['fell'], w['heating_per_m'] or float('nan'), w['gear_shock']['mean'], w['gear_shock']['max']),

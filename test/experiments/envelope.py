@@ -3,14 +3,15 @@
 randomization, one at a time (the others nominal), the values at which forward, sideways and turning
 at full gait velocity all walk (2 s in place, then 10 s each, no fall).
 
-Factors: servo gain (compliance slope 32 / gain), floor friction mu, command latency, link masses
+Factors: servo gain (every servo's compliance slope / gain), floor friction mu, command latency, link masses
 (all scaled together), supply voltage (stall torque and no-load speed, MX-106 e-manual), backlash,
 trunk centre of mass shifted forward/back, floor tilt (downhill ahead / uphill).
 
-  /usr/bin/python3 test/experiments/envelope.py [--config A.yaml --config B.yaml ...] [--json F]
+  /usr/bin/python3 test/experiments/envelope.py [--config A.yaml --config B.yaml:PRESET ...] [--json F]
                                                 [--plot doc/robustness_envelope.png]
 Each --config gets its own row per factor; the walking range is the contiguous span of tested values
-around the nominal one in which all three directions walk.
+around the nominal one in which all three directions walk. A config followed by :PRESET runs with that
+servo preset of config/servo.yaml (walk_probe --preset), e.g. config/nimbro_op_sim_compliant.yaml:compliant.
 """
 import argparse
 import json
@@ -30,7 +31,7 @@ URDF = os.path.join(PKG, 'urdf', 'omni_gait.urdf')
 DIRECTIONS = {'forward': '1,0,0', 'sideways': '0,1,0', 'turning': '0,0,1'}
 # factor: (label, unit, values, nominal, kind)
 FACTORS = [
-    ('gain', 'servo gain (x, slope 32/x)', [0.4, 0.5, 0.6, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5], 1.0),
+    ('gain', 'servo gain (x, every slope / x)', [0.4, 0.5, 0.6, 0.75, 1.0, 1.25, 1.5, 2.0, 2.5], 1.0),
     ('mu', 'floor friction mu', [0.2, 0.3, 0.4, 0.5, 0.7, 1.0, 1.2, 1.5], 1.0),
     ('latency', 'latency [ms]', [0, 4, 8, 12, 15, 20, 25, 30], 4),
     ('masses', 'link masses (x)', [0.7, 0.8, 0.85, 0.9, 1.0, 1.1, 1.15, 1.2, 1.3], 1.0),
@@ -113,14 +114,28 @@ def files_for(factor, value, tmp):
     return servo, sim, urdf
 
 
+def config_and_preset(c):
+    """'A.yaml' -> ('A.yaml', None); 'A.yaml:compliant' -> ('A.yaml', 'compliant')."""
+    path, _, preset = c.partition(':')
+    return path, preset or None
+
+
+def label(c):
+    """'config/A.yaml:compliant' -> 'A (compliant)'."""
+    path, preset = config_and_preset(c)
+    name = os.path.splitext(os.path.basename(path))[0]
+    return '%s (%s)' % (name, preset) if preset else name
+
+
 def walks(config, factor, value):
     tmp = tempfile.mkdtemp(prefix='omni_gait_envelope_')
     try:
         servo, sim, urdf = files_for(factor, value, tmp)
+        config, preset = config_and_preset(config)
         out = {}
         for name, v in DIRECTIONS.items():
             r = probe.run(['--servo', servo, '--sim', sim, '--urdf', urdf, '--segment', '0,0,0,2',
-                           '--segment', v + ',10'], config)
+                           '--segment', v + ',10'] + (['--preset', preset] if preset else []), config)
             out[name] = not r['fell']
         return out
     finally:
@@ -182,7 +197,7 @@ def main():
                     ax.plot(sp, [row, row], '-', color='tab:green', lw=3, alpha=0.5)
             ax.axvline(f['nominal'], color='0.6', lw=0.8)
             ax.set_yticks(range(len(configs)))
-            ax.set_yticklabels([os.path.splitext(os.path.basename(c))[0] for c in configs], fontsize=7)
+            ax.set_yticklabels([label(c) for c in configs], fontsize=7)
             ax.set_ylim(-0.7, len(configs) - 0.3)
             ax.set_title(f['label'], fontsize=8, loc='left')
             ax.tick_params(axis='x', labelsize=7)
