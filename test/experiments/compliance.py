@@ -39,7 +39,8 @@ def walking(config, preset, speed):
 
 
 def envelope(config, preset, a):
-    opts = types.SimpleNamespace(config=config, after=a.after, duration=0.05, max=a.max, resolution=a.resolution)
+    opts = types.SimpleNamespace(config=config, after=a.after, duration=0.05, max=a.max, resolution=a.resolution,
+                                 walk='0,0,0')   # pushed while stepping in place
     cfg_args = ['--preset', preset] if preset else []
     cycle = push_bisect.gait_cycle(config, cfg_args)
     times = [round(a.t0 + k * cycle / a.phases, 3) for k in range(a.phases)]

@@ -120,7 +120,7 @@ def config_and_preset(c):
     return path, preset or None
 
 
-def label(c):
+def config_label(c):
     """'config/A.yaml:compliant' -> 'A (compliant)'."""
     path, preset = config_and_preset(c)
     name = os.path.splitext(os.path.basename(path))[0]
@@ -197,7 +197,7 @@ def main():
                     ax.plot(sp, [row, row], '-', color='tab:green', lw=3, alpha=0.5)
             ax.axvline(f['nominal'], color='0.6', lw=0.8)
             ax.set_yticks(range(len(configs)))
-            ax.set_yticklabels([label(c) for c in configs], fontsize=7)
+            ax.set_yticklabels([config_label(c) for c in configs], fontsize=7)
             ax.set_ylim(-0.7, len(configs) - 0.3)
             ax.set_title(f['label'], fontsize=8, loc='left')
             ax.tick_params(axis='x', labelsize=7)

@@ -12,7 +12,8 @@ wp=$WALK_PROBE; cfg=config/nimbro_op_sim.yaml
 
 echo "== figures"
 "$wp" --config $cfg --segment 0,0,0,2 --segment 1,0,0,10 --trace "$out/fig5.csv" --json "$out/fig5.json" | tail -2
-scripts/plot_tracking.py "$out/fig5.csv" doc/fig5_tracking.png --t0 9 --t1 12
+scripts/plot_tracking.py "$out/fig5.csv" doc/fig5_tracking.png --t0 9 --t1 12 \
+  --title "Right leg during forward walking at full gait velocity (simulation, compliance slope 32, knees 8)"
 "$wp" --config $cfg --preset stiff --segment 0,0,0,2 --segment 1,0,0,10 --trace "$out/fig5_stiff.csv" --json "$out/fig5_stiff.json" | tail -2
 scripts/plot_tracking.py "$out/fig5_stiff.csv" doc/fig5_tracking_stiff.png --t0 9 --t1 12 \
   --title "Right leg during forward walking at full gait velocity (simulation, stiff preset: slope 4, margin 0)"

@@ -2,8 +2,9 @@
 """Rostests of the scenario runner (scripts/run_scenario), on the shorter scenarios of this folder.
 
     test_scenarios.py walk          forward, sideways both ways, turning both ways: no fall, the
-                                    commanded direction at >= 70 % of the commanded speed; backward:
-                                    no fall, no forward walk; the second robot in every direction
+                                    commanded direction at >= 70 % of the commanded speed (backward
+                                    too, and at least half of -0.12 m/s); the second robot in every
+                                    direction
     test_scenarios.py determinism   one scenario with command changes and a push, twice at the same
                                     time (each run has its own master): identical reports
     test_scenarios.py malformed     bad scenarios: exit status 2, one error line naming the field,
@@ -109,27 +110,18 @@ class Walk(unittest.TestCase):
         self.assertGreaterEqual(seg['achieved'][axis] / expected, 0.5)  # the whole segment, start included
         self.assertTrue(r['ticks_consecutive'])
         self.assertLess(r['wall_time'], r['sim_time'], 'not faster than real time')
+        return seg
 
     def test_forward(self):
         self.check(*self.CASES[0])
 
     def test_backward(self):
-        """Not reached with the shipped set (README, "Walking in simulation"): commanded backward, the
-        robot steps in place instead of walking backward. What holds and is checked: no fall, and it
-        does not walk forward (the robust search's first pick moved +0.044 m/s when commanded
-        -0.12). The full check, self.check(*self.CASES[1]), is the goal: it fails today."""
-        tmp = tempfile.mkdtemp(prefix='omni_gait_test_walk_')
-        report = os.path.join(tmp, 'backward.json')
-        p, _ = run(os.path.join(HERE, 'backward.yaml'), report, '--duration', str(SHORT))
-        self.assertEqual(p.returncode, 0, 'run_scenario backward failed:\n%s\n%s' % (p.stdout, p.stderr))
-        with open(report) as f:
-            r = json.load(f)
-        seg = r['segments'][1]
-        print('backward: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
-            seg['steady']['vx'], seg['achieved']['vx'], r['fell']))
-        self.assertEqual(seg['command']['vx'], -0.12)
-        self.assertFalse(r['fell'], 'backward: fell at %s s' % r['fall_time'])
-        self.assertLess(seg['steady']['vx'], 0.02, 'backward: walks forward at %.3f m/s' % seg['steady']['vx'])
+        """Backward, as every other direction: at >= 70 % of the command's calibrated speed (the
+        speed at gait velocity -0.8; gait_node has one max_velocity/x for both ways), no fall. The
+        shipped set walks backward at about 60 % of -0.12 m/s (README, "Walking in simulation"): the
+        calibration scales the expectation, and it must move backward at half the command at least."""
+        seg = self.check(*self.CASES[1])
+        self.assertLessEqual(seg['steady']['vx'], -0.5 * 0.12, 'backward: steady %.3f m/s' % seg['steady']['vx'])
 
     def test_backward_the_knees_are_the_cause_in_process(self):
         """One factor, the knees' compliance: the set tuned with every servo at slope 32
