@@ -3,7 +3,7 @@
 
     test_scenarios.py walk          forward, sideways both ways, turning both ways: no fall, the
                                     commanded direction at >= 70 % of the commanded speed (backward
-                                    too, and at least half of -0.12 m/s); the second robot in every
+                                    too, and at least 80 % of -0.12 m/s); the second robot in every
                                     direction
     test_scenarios.py determinism   one scenario with command changes and a push, twice at the same
                                     time (each run has its own master): identical reports
@@ -33,7 +33,7 @@ MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part o
 # max_velocity)), the speed measured here with the shipped config (run_scenario --in-process: 2 s in
 # place, then 6 s, whole strides). max_velocity is calibrated forward, left and counter-clockwise at
 # gait velocity 1 (config/nimbro_op_sim.yaml); gait_node has one max_velocity per axis, so backward,
-# right and clockwise may differ. 0.8, not 1: backward at gait velocity -1 falls (README).
+# right and clockwise may differ. 0.8, not 1: an earlier set fell backward at gait velocity -1.
 AXIS = {'vx': 'x', 'vy': 'y', 'wz': 'phi'}
 CAL_LEVEL = 0.8
 
@@ -117,11 +117,11 @@ class Walk(unittest.TestCase):
 
     def test_backward(self):
         """Backward, as every other direction: at >= 70 % of the command's calibrated speed (the
-        speed at gait velocity -0.8; gait_node has one max_velocity/x for both ways), no fall. The
-        shipped set walks backward at about 60 % of -0.12 m/s (README, "Walking in simulation"): the
-        calibration scales the expectation, and it must move backward at half the command at least."""
+        speed at gait velocity -0.8; gait_node has one max_velocity/x for both ways), no fall; and at
+        least 80 % of -0.12 m/s itself (measured in these 6.5 s: -0.116 steady; over 30 s -0.120,
+        README "Walking in simulation")."""
         seg = self.check(*self.CASES[1])
-        self.assertLessEqual(seg['steady']['vx'], -0.5 * 0.12, 'backward: steady %.3f m/s' % seg['steady']['vx'])
+        self.assertLessEqual(seg['steady']['vx'], -0.8 * 0.12, 'backward: steady %.3f m/s' % seg['steady']['vx'])
 
     def test_backward_the_knees_are_the_cause_in_process(self):
         """One factor, the knees' compliance: the set tuned with every servo at slope 32

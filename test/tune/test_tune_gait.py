@@ -131,7 +131,7 @@ class Search(unittest.TestCase):
         self.assertIn('sha256', text)
         self.assertIn('date: ', text)
         cfg = yaml.safe_load(text)
-        self.assertAlmostEqual(cfg['C8'], best['params']['C8'], places=5)
+        self.assertEqual(cfg['C8'], best['params']['C8'])   # to the last bit: the shipped set is the scored trial
         self.assertIn('tuned in [0.04, 0.3], start 0.3, Table I 0.3: step height', text)
         self.assertIn('C4: 0.03        # Table I\n', text)   # a value the search left as started
         self.assertEqual(cfg['max_velocity'], {'x': 0.292088, 'y': 0.203834, 'phi': 0.86766})   # as started

@@ -97,7 +97,7 @@ def config_lines(spec, cfg, tuned, study_info, calibrated):
                 c += ': ' + spec['notes'][name]
         else:
             c = 'Table I'
-        out.append('%-15s # %s' % ('%s: %.6g' % (name, v), c))
+        out.append('%-15s # %s' % ('%s: %r' % (name, float(v)), c))   # repr: the trial's value to the last bit
     for k in sorted(cfg):
         if k in ranges or k == 'max_velocity':
             continue
@@ -121,7 +121,7 @@ def config_lines(spec, cfg, tuned, study_info, calibrated):
                     CALIBRATION_WALK, CALIBRATION_IN_PLACE)
             else:
                 c = spec['notes'].get(k, 'from the start config')
-            out.append('  %-13s # %s' % ('%s: %.6g' % (a, cfg['max_velocity'][a]), c))
+            out.append('  %-13s # %s' % ('%s: %r' % (a, float(cfg['max_velocity'][a])), c))
     return '\n'.join(out) + '\n'
 
 
