@@ -128,7 +128,11 @@ class GaitNodeFeedbackTest(unittest.TestCase):
         rospy.set_param(NODE + '/feedback/enabled', False)
         self.assertTrue(wait_for(lambda: NODE not in imu_subscribers(), 3.0), 'still subscribed')
         self.assertTrue(wait_for(lambda: self.state().correction_arm_pitch == 0.0, 2.0))
-        self.assertEqual(self.state().feedback_status, GaitState.FEEDBACK_DISABLED)
+        # DISABLED once the fade has ended: the tick that reaches zero may still report the fade
+        # (a race seen once in CI: status 1 right after the zero correction).
+        self.assertTrue(wait_for(lambda: self.state().feedback_status == GaitState.FEEDBACK_DISABLED, 1.0),
+                        'status %d' % self.state().feedback_status)
+        self.assertEqual(self.state().correction_arm_pitch, 0.0)
         self.imu.running = False
         self.walk_in_place(False)
 
