@@ -1,5 +1,5 @@
 # Forward at 0.25 m/s for 60 s (issue 5 goal: >= 0.25 m/s for 60 s, no fall, heading drift < 10 deg).
-# 0.25 m/s is 76 % of max_velocity/x (0.33 m/s, config/nimbro_op_sim.yaml).
+# 0.25 m/s is 84 % of max_velocity/x (0.299 m/s, config/nimbro_op_sim.yaml).
 duration: 62.0
 commands:
   - {at: 0.0, walk_in_place: true}   # 2 s stepping in place first, as walk_probe does
