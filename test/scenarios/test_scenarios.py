@@ -2,8 +2,9 @@
 """Rostests of the scenario runner (scripts/run_scenario), on the shorter scenarios of this folder.
 
     test_scenarios.py walk          forward, sideways both ways, turning both ways: no fall, the
-                                    commanded direction at >= 70 % of the commanded speed; backward:
-                                    no fall, no forward walk; the second robot in every direction
+                                    commanded direction at >= 70 % of the commanded speed (backward
+                                    too, and at least 80 % of -0.12 m/s); the second robot in every
+                                    direction
     test_scenarios.py determinism   one scenario with command changes and a push, twice at the same
                                     time (each run has its own master): identical reports
     test_scenarios.py malformed     bad scenarios: exit status 2, one error line naming the field,
@@ -32,7 +33,7 @@ MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part o
 # max_velocity)), the speed measured here with the shipped config (run_scenario --in-process: 2 s in
 # place, then 6 s, whole strides). max_velocity is calibrated forward, left and counter-clockwise at
 # gait velocity 1 (config/nimbro_op_sim.yaml); gait_node has one max_velocity per axis, so backward,
-# right and clockwise may differ. 0.8, not 1: backward at gait velocity -1 falls (README).
+# right and clockwise may differ. 0.8, not 1: an earlier set fell backward at gait velocity -1.
 AXIS = {'vx': 'x', 'vy': 'y', 'wz': 'phi'}
 CAL_LEVEL = 0.8
 
@@ -109,50 +110,42 @@ class Walk(unittest.TestCase):
         self.assertGreaterEqual(seg['achieved'][axis] / expected, 0.5)  # the whole segment, start included
         self.assertTrue(r['ticks_consecutive'])
         self.assertLess(r['wall_time'], r['sim_time'], 'not faster than real time')
+        return seg
 
     def test_forward(self):
         self.check(*self.CASES[0])
 
     def test_backward(self):
-        """Not reached with the shipped set (README, "Walking in simulation"): commanded backward, the
-        robot steps in place instead of walking backward. What holds and is checked: no fall, and it
-        does not walk forward (the robust search's first pick moved +0.044 m/s when commanded
-        -0.12). The full check, self.check(*self.CASES[1]), is the goal: it fails today."""
-        tmp = tempfile.mkdtemp(prefix='omni_gait_test_walk_')
-        report = os.path.join(tmp, 'backward.json')
-        p, _ = run(os.path.join(HERE, 'backward.yaml'), report, '--duration', str(SHORT))
-        self.assertEqual(p.returncode, 0, 'run_scenario backward failed:\n%s\n%s' % (p.stdout, p.stderr))
-        with open(report) as f:
-            r = json.load(f)
-        seg = r['segments'][1]
-        print('backward: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
-            seg['steady']['vx'], seg['achieved']['vx'], r['fell']))
-        self.assertEqual(seg['command']['vx'], -0.12)
-        self.assertFalse(r['fell'], 'backward: fell at %s s' % r['fall_time'])
-        self.assertLess(seg['steady']['vx'], 0.02, 'backward: walks forward at %.3f m/s' % seg['steady']['vx'])
+        """Backward, as every other direction: at >= 70 % of the command's calibrated speed (the
+        speed at gait velocity -0.8; gait_node has one max_velocity/x for both ways), no fall; and at
+        least 80 % of -0.12 m/s itself (measured in these 6.5 s: -0.116 steady; over 30 s -0.120,
+        README "Walking in simulation")."""
+        seg = self.check(*self.CASES[1])
+        self.assertLessEqual(seg['steady']['vx'], -0.8 * 0.12, 'backward: steady %.3f m/s' % seg['steady']['vx'])
 
-    def test_backward_with_stiff_knees_in_process(self):
-        """Backward is reached with the knees' servos stiffer (config/servo.yaml's preset
-        stiff_knees: slope 8 on the knees only), the shipped gait set unchanged:
-        backward_stiff_knees.yaml, -0.12 m/s for 30 s, walks backward at >= 60 % of it without a
-        fall (measured: -0.087 m/s steady; the max_velocity calibration is the default servos').
-        The same command without the preset (backward.yaml) steps in place, so it is the knees."""
+    def test_backward_the_knees_are_the_cause_in_process(self):
+        """One factor, the knees' compliance: the set tuned with every servo at slope 32
+        (config/nimbro_op_sim_compliant.yaml, the shipped set before the knees were made stiffer),
+        -0.12 m/s for 30 s. With the robot's default servos (knees at slope 8, backward.yaml) it walks
+        backward at >= 60 % of the command without a fall (measured -0.087 m/s steady); with the
+        knees at 32 too (preset compliant, backward_compliant_knees.yaml) it steps in place."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_knees_')
         steady = {}
-        for name in ('backward_stiff_knees', 'backward'):
+        for name in ('backward', 'backward_compliant_knees'):
             report = os.path.join(tmp, name + '.json')
-            p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process')
+            p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process',
+                       '--config', os.path.join(PKG, 'config', 'nimbro_op_sim_compliant.yaml'))
             self.assertEqual(p.returncode, 0, '%s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
             with open(report) as f:
                 r = json.load(f)
             seg = r['segments'][1]
             steady[name] = seg['steady']['vx']
-            print('%s: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
+            print('%s, nimbro_op_sim_compliant.yaml: vx commanded -0.12, steady %.3f, mean %.3f, fell %s' % (
                 name, seg['steady']['vx'], seg['achieved']['vx'], r['fell']))
             self.assertFalse(r['fell'], '%s: fell at %s s' % (name, r['fall_time']))
             self.assertAlmostEqual(r['sim_time'], 32.0, places=6)
-        self.assertLessEqual(steady['backward_stiff_knees'], -0.6 * 0.12)
-        self.assertGreater(steady['backward'], -0.03, 'the default servos now walk backward: update the README')
+        self.assertLessEqual(steady['backward'], -0.6 * 0.12)
+        self.assertGreater(steady['backward_compliant_knees'], -0.03)
 
     def test_left(self):
         self.check(*self.CASES[2])
