@@ -50,7 +50,7 @@ def draw_robots(spec, params):
         if r['masses'] or r['trunk_com']:
             rob['urdf_edit'] = {'masses': r['masses'], 'trunk_com': r['trunk_com'],
                                 'seed': rng.getrandbits(32)}
-        for k in sorted(r.get("servo_scale") or {}):   # after the robot's other draws: specs without it draw as before
+        for k in sorted(r['servo_scale']):   # after the robot's other draws: specs without it draw as before
             lo, hi = r['servo_scale'][k]
             rob['servo_scale'][k] = rob['servo_scale'].get(k, 1.0) * rng.uniform(lo, hi)
         robots.append(rob)

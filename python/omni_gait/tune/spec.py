@@ -67,6 +67,7 @@ from ..files import read_yaml as _read_yaml
 from ..robot import Robot, package_dir
 from ..scenario import (check_gait_config, check_simulation, fall_criteria, feedback_on, find_tool,
                         load_feedback_map, load_scenario, servo_keys)
+from .randomize import robot_scenario
 
 PROG = 'tune_gait'
 MAXV_KEYS = ('max_velocity/x', 'max_velocity/y', 'max_velocity/phi')
@@ -453,13 +454,11 @@ def load_randomize(r, s, pkg, robot):
     out['masses'] = float(_num(r.get('masses', 0.0), 'randomize.masses', 0.0, 0.5))
     out['trunk_com'] = float(_num(r.get('trunk_com', 0.0), 'randomize.trunk_com', 0.0, 0.05))
     # Both ends of every range through the simulator's own checks.
-    sc = dict(s['scenarios'][0]['scenario'])
     for end in (0, 1):
-        sc['servo'] = dict(s['scenarios'][0]['scenario']['servo'], **{k: v[end] for k, v in out['servo'].items()})
-        sc['servo_scale'] = dict(s['scenarios'][0]['scenario'].get('servo_scale') or {})
-        for k, v in out['servo_scale'].items():
-            sc['servo_scale'][k] = sc['servo_scale'].get(k, 1.0) * v[end]
-        sc['sim'] = dict(s['scenarios'][0]['scenario'].get('sim') or {}, **{k: v[end] for k, v in out['sim'].items()})
+        sc = robot_scenario(s['scenarios'][0]['scenario'], {   # a robot at that end of every range
+            'servo': {k: v[end] for k, v in out['servo'].items()},
+            'servo_scale': {k: v[end] for k, v in out['servo_scale'].items()},
+            'sim': {k: v[end] for k, v in out['sim'].items()}})
         if out['floor_tilt']:
             sc['sim']['floor_tilt_x'] = out['floor_tilt']
         try:
