@@ -15,7 +15,6 @@ import argparse
 import json
 import os
 import sys
-import types
 
 import yaml
 
@@ -39,8 +38,8 @@ def walking(config, preset, speed):
 
 
 def envelope(config, preset, a):
-    opts = types.SimpleNamespace(config=config, after=a.after, duration=0.05, max=a.max, resolution=a.resolution,
-                                 walk='0,0,0')   # pushed while stepping in place
+    opts = push_bisect.arguments().parse_args([])   # its defaults: 0.05 s pushes while stepping in place
+    opts.config, opts.after, opts.max, opts.resolution = config, a.after, a.max, a.resolution
     cfg_args = ['--preset', preset] if preset else []
     cycle = push_bisect.gait_cycle(config, cfg_args)
     times = [round(a.t0 + k * cycle / a.phases, 3) for k in range(a.phases)]

@@ -61,7 +61,8 @@ def bisect(direction, t_push, a, cfg_args):
     return lo, hi
 
 
-def main():
+def arguments():
+    """push_bisect's options (also the defaults compliance.py bisects with)."""
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--preset", default="")
     ap.add_argument("--param", action="append", default=[])
@@ -79,7 +80,11 @@ def main():
     ap.add_argument("--json", default="")
     ap.add_argument("--feedback", default="", help="closed loop: walk_probe --feedback FILE (config/feedback.yaml format)")
     ap.add_argument("--walk", default="0,0,0", help="gait velocity V~ vx,vy,vphi while pushed (default 0,0,0: in place)")
-    a = ap.parse_args()
+    return ap
+
+
+def main():
+    a = arguments().parse_args()
     for d in a.dirs.split(","):
         if d not in DIRS:
             raise SystemExit("push_bisect: unknown direction '%s' (known: %s)" % (d, ", ".join(DIRS)))
