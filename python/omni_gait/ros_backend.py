@@ -87,7 +87,62 @@ def free_port():
 
 
 
-def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
+def check_cpu(choice):
+    """--cpu's value checked: 'auto', 'off', or a CPU number this process may run on, with `taskset`
+    installed. Returns the error (one line) or None."""
+    if choice in ('auto', 'off'):
+        return None
+    try:
+        cpu = int(choice)
+    except ValueError:
+        return '--cpu: expected auto, off or a CPU number, got %r' % choice
+    cpus = sorted(os.sched_getaffinity(0))
+    if cpu not in cpus:
+        return '--cpu: %d is not one of the CPUs this process may use (%s)' % (cpu, ','.join(str(c) for c in cpus))
+    if shutil.which('taskset') is None:
+        return '--cpu %d: taskset (util-linux) is not installed' % cpu
+    return None
+
+
+def claim_cpu(choice):
+    """The CPU that sim_node and gait_node share for the run (--cpu, checked by check_cpu()), as
+    (cpu, lock): `lock` is an open file holding an exclusive flock on /tmp/omni_gait_cpu<N>.lock,
+    which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
+    CPUs. (None, None): no pinning.
+
+    Why (measured on this project's 2-core VM, README "Tests and benchmarks"): in lock-step each
+    control period is a chain of wake-ups (sim_node -> gait_node's network thread -> its control
+    thread -> its publisher thread -> sim_node's network thread -> sim_node), and waking a thread
+    on an idle, halted vCPU costs the hypervisor's wake-up latency: sim_node waited 0.42-0.49 ms per
+    period for targets that gait_node had sent 25 us after the clock reached it. On one CPU the
+    wake-ups stay local. The physics, the ticks and the messages are the same, and so is the report.
+
+    'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
+    the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
+    every CPU is claimed. A number: that CPU, claimed or not (asked for)."""
+    if choice == 'off':
+        return None, None
+    if choice != 'auto':
+        return int(choice), None
+    cpus = sorted(os.sched_getaffinity(0))
+    if len(cpus) < 2 or shutil.which('taskset') is None:
+        return None, None
+    import fcntl
+    for cpu in cpus:
+        try:
+            f = open(os.path.join(tempfile.gettempdir(), 'omni_gait_cpu%d.lock' % cpu), 'a')
+        except OSError:   # another user's lock file: taken as claimed
+            continue
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.close()
+            continue
+        return cpu, f
+    return None, None
+
+
+def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None):
     robot = as_robot(robot, pkg)
     servo_path, gait_path, sim_config = write_merged_configs(tmp, pkg, scenario, gait_config, robot)
 
@@ -104,20 +159,23 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp):
     with open(sim_path, 'w') as f:
         yaml.safe_dump(sim, f)
 
+    # sim_node and gait_node on one CPU (claim_cpu()); the runner and the rest stay unpinned.
+    prefix = ' launch-prefix="taskset -c %d"' % cpu if cpu is not None else ''
     rsp_xml = ('  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">\n'
                '    <param name="publish_frequency" value="100"/>\n  </node>\n') if rsp else ''
     xml = """<launch>
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="%(urdf)s"/>
-  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log">
+  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
     <rosparam command="load" file="%(sim)s"/>
   </node>
-  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
+  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log"%(prefix)s>
 %(desc)s    <rosparam command="load" file="%(gait)s"/>
   </node>
 %(rsp)s</launch>
 """ % {'urdf': robot.urdf, 'sim': sim_path, 'gait': gait_path, 'rsp': rsp_xml,
-       'desc': '    <rosparam command="load" file="%s"/>\n' % robot.description if robot.description else ''}
+       'desc': '    <rosparam command="load" file="%s"/>\n' % robot.description if robot.description else '',
+       'prefix': prefix}
     path = os.path.join(tmp, 'scenario.launch')
     with open(path, 'w') as f:
         f.write(xml)
@@ -485,6 +543,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
     launch = None
     r = None
     bag = None
+    cpu_lock = None
     ok = False
     log = os.path.join(tmp, 'roslaunch.log')
     try:
@@ -496,13 +555,15 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp)
+            cpu, cpu_lock = claim_cpu(getattr(args, 'cpu', 'auto'))
+            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu)
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],
                                           stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
             if not args.quiet:
-                print('%s: %s: master on port %d, logs in %s' % (PROG, os.path.basename(args.scenario), port, tmp),
-                      flush=True)
+                print('%s: %s: master on port %d, logs in %s%s' % (
+                    PROG, os.path.basename(args.scenario), port, tmp,
+                    ', sim_node and gait_node on CPU %d' % cpu if cpu is not None else ''), flush=True)
             import rosgraph
             end = time.time() + 30.0
             while not rosgraph.Master('/scenario_runner').is_online():
@@ -577,5 +638,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             except OSError:
                 pass
             launch.wait()
+        if cpu_lock is not None:
+            cpu_lock.close()   # the CPU is free for another run
         if ok and not args.keep_logs:
             shutil.rmtree(tmp, ignore_errors=True)

@@ -56,6 +56,11 @@ def main(argv):
     ap.add_argument('--keep-logs', action='store_true', help='keep the temporary directory with the node logs')
     ap.add_argument('--attach', action='store_true', help='use the running master and nodes (launch/demo.launch)')
     ap.add_argument('--rsp', action='store_true', help='also start robot_state_publisher')
+    ap.add_argument('--cpu', default=os.environ.get('OMNI_GAIT_CPU', 'auto'),
+                    help='ROS backend: run sim_node and gait_node on this one CPU (a number), or auto (the first '
+                    'CPU no other run claims, when there are at least two) or off; default $OMNI_GAIT_CPU, else '
+                    'auto. Lock-step is faster with both on one CPU (thread wake-ups stay local); the report is '
+                    'the same')
     ap.add_argument('--in-process', action='store_true',
                     help='run the scenario in walk_probe (engine and simulator core in one process, no ROS '
                     'nodes): same schedule, same report, for fast searches')
@@ -100,6 +105,9 @@ def main(argv):
             if args.attach:
                 raise ScenarioError('--feedback: not possible with --attach (the nodes are already running)')
             s['feedback'] = load_feedback_map(args.feedback, '--feedback')   # over the gait config's own, in both backends
+        err = ros_backend.check_cpu(args.cpu)
+        if err:
+            raise ScenarioError(err)
         if args.bag and args.in_process:
             raise ScenarioError('--bag records the ROS topics: not with --in-process')
         robot.info()   # the robot layer's reading of the robot (check_robot): refused now, not in a node

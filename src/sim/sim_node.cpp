@@ -23,6 +23,8 @@
 // default Table I) with ~sim_config's start_positions on top. Without ~robot_config a URDF the
 // robot layer cannot read still simulates (warned once): no roles, no leg self-collision, joints
 // at 0 but for start_positions.
+#include <chrono>
+#include <cstdio>
 #include <geometry_msgs/TransformStamped.h>
 #include <nav_msgs/Odometry.h>
 #include <omni_gait/Hold.h>
@@ -124,11 +126,18 @@ class SimNode {
     ros::WallTime wall0 = ros::WallTime::now();
     double sim0 = sim_->state().time;
     bool first = true;
+    // Where each period's wall time goes (said once at the end, for lock-step's cost): waiting for
+    // the targets and callbacks, the physics, publishing [s].
+    double wall_wait = 0.0, wall_physics = 0.0, wall_publish = 0.0;
+    const long period0 = period_;
     while (ros::ok()) {
+      const auto w0 = std::chrono::steady_clock::now();
       if (lockstep_ && !first) waitForTargets();
       else ros::getGlobalCallbackQueue()->callAvailable();
       first = false;
       if (!ros::ok()) break;
+      const auto w1 = std::chrono::steady_clock::now();
+      wall_wait += std::chrono::duration<double>(w1 - w0).count();
       bool blew_up = false;
       for (int i = 0; i < steps_per_period_; ++i) blew_up |= sim_->step() == StepResult::kBlowUp;
       if (blew_up) {
@@ -142,16 +151,28 @@ class SimNode {
                   "(check physics_dt, iterations and the servo settings)", kMaxBlowUps, sim_->state().time);
       }
       ++period_;
+      const auto w2 = std::chrono::steady_clock::now();
+      wall_physics += std::chrono::duration<double>(w2 - w1).count();
       publishState();
+      wall_publish += std::chrono::duration<double>(std::chrono::steady_clock::now() - w2).count();
       if (!lockstep_ && rtf_ > 0.0) {
         const double ahead = (sim_->state().time - sim0) / rtf_ - (ros::WallTime::now() - wall0).toSec();
-        if (ahead > 0.0) ros::WallDuration(ahead).sleep();
+        if (ahead > 0.0) {
+          ros::WallDuration(ahead).sleep();
+          wall_wait += ahead;
+        }
         else if (ahead < -0.5) {  // far behind: do not try to catch up in a burst
           wall0 = ros::WallTime::now();
           sim0 = sim_->state().time;
         }
       }
     }
+    const long n = period_ - period0;
+    // On stderr: the loop ends after ROS has shut down, when rosconsole no longer prints.
+    if (n > 0)
+      std::fprintf(stderr, "sim_node: %ld control periods, per period %.3f ms physics, %.3f ms publishing, %.3f ms waiting%s\n",
+                   n, 1e3 * wall_physics / n, 1e3 * wall_publish / n, 1e3 * wall_wait / n,
+                   lockstep_ ? " (lock-step: for the targets and ~hold)" : " (callbacks and the real-time pace)");
   }
 
  private:

@@ -233,7 +233,9 @@ class Determinism(unittest.TestCase):
         bag = os.path.join(tmp, 'run0.bag')
         for i in range(2):  # at the same time: different masters, the same result
             reports.append(os.path.join(tmp, 'run%d.json' % i))
-            extra = ['--bag', bag] if i == 0 else []   # recording the run changes nothing in it
+            # Recording the run changes nothing in it, nor do the nodes on one CPU (the first run's
+            # --cpu auto) against the scheduler's choice (--cpu off).
+            extra = ['--bag', bag] if i == 0 else ['--cpu', 'off']
             procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'] + extra,
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                           universal_newlines=True, env=env))
@@ -510,6 +512,40 @@ class Malformed(unittest.TestCase):
         p, _ = run(path, os.path.join(tmp, 'r.json'), timeout=30.0)
         self.assertEqual(p.returncode, 2)
         self.assertEqual(len([l for l in p.stderr.splitlines() if l.strip()]), 1, p.stderr)
+
+    def test_cpu_must_be_one_of_this_process(self):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
+        for value, text in (('x', 'expected auto, off or a CPU number'), ('100000', 'not one of the CPUs')):
+            p, wall = run(os.path.join(HERE, 'forward.yaml'), os.path.join(tmp, 'r.json'), '--cpu', value, timeout=30.0)
+            lines = [l for l in p.stderr.splitlines() if l.strip()]
+            self.assertEqual(p.returncode, 2, p.stderr)
+            self.assertEqual(len(lines), 1, lines)
+            self.assertIn(text, lines[0])
+            self.assertEqual(p.stdout, '')
+            self.assertLess(wall, 10.0)
+        self.assertEqual(os.listdir(tmp), [])
+
+    def test_cpu_auto_claims_a_free_cpu_per_run(self):
+        """--cpu auto: concurrent runs get different CPUs (each holds a lock on its CPU for the run),
+        none when all are claimed, and a CPU is free again when its run ends."""
+        from omni_gait import ros_backend
+        import shutil
+        cpus = sorted(os.sched_getaffinity(0))
+        if len(cpus) < 2 or shutil.which('taskset') is None:
+            self.assertEqual(ros_backend.claim_cpu('auto'), (None, None))
+            self.skipTest('one CPU or no taskset: auto never pins')
+        claims = [ros_backend.claim_cpu('auto') for _ in cpus]
+        try:
+            self.assertEqual(sorted(c for c, _ in claims), cpus)
+            self.assertEqual(ros_backend.claim_cpu('auto'), (None, None))   # every CPU claimed
+            self.assertEqual(ros_backend.claim_cpu(str(cpus[0])), (cpus[0], None))   # asked for: given
+            self.assertEqual(ros_backend.claim_cpu('off'), (None, None))
+        finally:
+            for _, lock in claims:
+                lock.close()
+        again, lock = ros_backend.claim_cpu('auto')
+        lock.close()
+        self.assertEqual(again, cpus[0])
 
     def test_bag_needs_the_ros_backend_and_a_writable_path(self):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
