@@ -1,5 +1,5 @@
 # A search of the balance feedback's sagittal gains (issue 15): the shipped gait set, closed loop with
-# config/feedback_sagittal.yaml's map, its hip pitch, ankle pitch and sagittal step gains searched on
+# the hand-picked map (then config/feedback_sagittal.yaml, now tune/feedback_hand_picked.yaml), its hip pitch, ankle pitch and sagittal step gains searched on
 # pushes of 2.6 N s forward and backward (beyond open loop's worst phase) and forward walking.
 #   rosrun omni_gait tune_gait tune/nimbro_op_sim_feedback.yaml
 # Result (60 trials, 44 s with early stop: 7 scored, 53 stopped): the start (the hand-picked gains)
@@ -12,7 +12,7 @@ study: nimbro_op_sim_feedback
 storage: nimbro_op_sim_feedback.db   # SQLite next to this file (git-ignored)
 start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then, on its servos:
 servo: {preset: compliant}            # every servo at slope 32, the knees too, as when this search ran
-feedback: ../config/feedback_sagittal.yaml
+feedback: feedback_hand_picked.yaml   # the hand-picked gains (config/feedback_sagittal.yaml until tune/nimbro_op_sim_feedback_knees.yaml)
 parameters:
   feedback/hip_pitch/kp:      {low: 0.0, high: 1.0, why: "hip pitch from the fused pitch deviation"}
   feedback/hip_pitch/kd:      {low: 0.0, high: 0.1}

@@ -13,7 +13,7 @@ study: nimbro_op_sim_feedback_phases
 storage: nimbro_op_sim_feedback_phases.db   # SQLite next to this file (git-ignored)
 start_config: ../config/nimbro_op_sim_compliant.yaml   # the shipped set then, on its servos:
 servo: {preset: compliant}            # every servo at slope 32, the knees too, as when this search ran
-feedback: ../config/feedback_sagittal.yaml
+feedback: feedback_hand_picked.yaml   # the hand-picked gains (config/feedback_sagittal.yaml until tune/nimbro_op_sim_feedback_knees.yaml)
 parameters:
   feedback/hip_pitch/kp:      {low: 0.0, high: 1.0, why: "hip pitch from the fused pitch deviation"}
   feedback/hip_pitch/kd:      {low: 0.0, high: 0.1}

@@ -1,7 +1,8 @@
 #!/bin/bash
 # bumps_sweep.sh [HEIGHT...]: the bumps scenario (test/scenarios/make_bumps.py) for seeds 1-10 at
 # each maximum bump height [m] (default 0.005 0.003), in-process, open loop and with
-# config/feedback_sagittal.yaml; one line per run, then per height and mode how many fell.
+# config/feedback_sagittal.yaml (or $FEEDBACK, a file with a feedback: map); one line per run, then
+# per height and mode how many fell.
 # Run from the repository root after `source scripts/env.sh`. About 2 s per run.
 set -u
 heights=("$@"); [ ${#heights[@]} -gt 0 ] || heights=(0.005 0.003)
@@ -12,7 +13,7 @@ for h in "${heights[@]}"; do
     for seed in $(seq 1 10); do
       f=$tmp/bumps_${h}_$seed.yaml
       python3 test/scenarios/make_bumps.py --seed "$seed" --max-height "$h" > "$f"
-      extra=(); [ $mode = feedback ] && extra=(--feedback config/feedback_sagittal.yaml)
+      extra=(); [ $mode = feedback ] && extra=(--feedback "${FEEDBACK:-config/feedback_sagittal.yaml}")
       line=$(python3 scripts/run_scenario "$f" --in-process --quiet --report "$tmp/r.json" "${extra[@]}" | grep '^fell')
       echo "height $h m, seed $seed, $mode: ${line%%   sim*}"
       case $line in "fell: YES"*) fell+=("$seed");; esac

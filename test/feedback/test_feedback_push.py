@@ -3,7 +3,9 @@
 forward trunk push of 2.6 N s at t = 12 s (the reference has been learned by then) fells the
 open-loop gait and is survived with config/feedback_sagittal.yaml (measured with push_bisect.py:
 open loop falls from 2.5 N s at this phase, the feedback survives 3.1). With config/feedback.yaml
-(off) the closed-loop run is the open loop's, bit for bit.
+(off) the closed-loop run is the open loop's, bit for bit. The 2 cm board 2 m ahead (the reference
+learned on the way): config/feedback_board.yaml crosses it, open loop falls and
+config/feedback_sagittal.yaml stops in front of it.
 """
 import json
 import os
@@ -25,12 +27,17 @@ def walk_probe():
     return found[0]
 
 
-def run(*extra):
+PUSH = ['--segment', '0,0,0,17', '--push', '12,base_link,2.6,0,0,0.05']
+# 2 s in place, then 43 s at 0.12 m/s (V~x 0.4018) towards a 2 cm board 0.3 m deep from x = 2.0 m.
+BOARD = ['--segment', '0,0,0,2', '--segment', '0.4018,0,0,43', '--obstacle', '0.3,1.0,0.02,2.15,0,0.01']
+
+
+def run(*extra, scene=PUSH):
     fd, path = tempfile.mkstemp(suffix='.json')
     os.close(fd)
     try:
         args = [walk_probe(), '--config', os.path.join(PKG, 'config', 'nimbro_op_sim.yaml'),
-                '--segment', '0,0,0,17', '--push', '12,base_link,2.6,0,0,0.05', '--json', path] + list(extra)
+                '--json', path] + list(scene) + list(extra)
         p = subprocess.run(args, capture_output=True, text=True)
         if p.returncode not in (0, 1):
             raise RuntimeError('walk_probe failed: %s\n%s' % (' '.join(args), p.stderr))
@@ -58,6 +65,18 @@ class FeedbackPush(unittest.TestCase):
         open_loop = run()
         for k in ('fell', 'fall_time', 'final_pose', 'max_tilt', 'segments', 'pushes', 'tracking_error'):
             self.assertEqual(off[k], open_loop[k], k)
+
+    def test_the_board_set_crosses_the_2cm_board(self):
+        board_set = run('--feedback', os.path.join(PKG, 'config', 'feedback_board.yaml'), scene=BOARD)
+        general = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'), scene=BOARD)
+        open_loop = run(scene=BOARD)
+        x = {k: r['final_pose']['x'] for k, r in (('board', board_set), ('sagittal', general), ('open', open_loop))}
+        print('final x: %s; open loop fell %s at %s s' % (x, open_loop['fell'], open_loop['fall_time']))
+        self.assertFalse(board_set['fell'], 'feedback_board.yaml fell at %s s' % board_set['fall_time'])
+        self.assertGreater(x['board'], 2.3 + 0.3, 'feedback_board.yaml did not get past the board (it ends at 2.3 m)')
+        self.assertTrue(open_loop['fell'], 'open loop did not fall: the board no longer tests anything')
+        self.assertFalse(general['fell'])
+        self.assertLess(x['sagittal'], 2.0, 'feedback_sagittal.yaml crossed the board: the README says it does not')
 
 
 if __name__ == '__main__':
