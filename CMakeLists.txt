@@ -31,6 +31,7 @@ find_package(catkin REQUIRED COMPONENTS
   tf2_ros)
 find_package(Eigen3 REQUIRED NO_MODULE)  # its config: the target Eigen3::Eigen
 find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)  # bench_wakeup (cmake/node.cmake)
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)  # here once for the rostests of every part
 endif()

@@ -26,7 +26,6 @@ endif()
 # Thread wake-up latency on this machine, same CPU against two CPUs (benchmark/bench_wakeup.cpp).
 if(EXISTS ${PROJECT_SOURCE_DIR}/benchmark/bench_wakeup.cpp)
   add_executable(bench_wakeup benchmark/bench_wakeup.cpp)
-  find_package(Threads REQUIRED)
   target_link_libraries(bench_wakeup Threads::Threads)
   set_target_properties(bench_wakeup PROPERTIES
     RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -16,12 +16,11 @@
   <arg name="report" default="/tmp/omni_gait_demo_tour.json" doc="JSON report of the tour"/>
   <arg name="trajectory" default="/tmp/omni_gait_demo_tour.csv" doc="the trunk's path, CSV t,x,y,z,yaw,tilt"/>
   <arg name="run_tour" default="true" doc="false: only the nodes; the tour is run from outside (scripts/main.sh)"/>
-  <arg name="node_prefix" default="" doc="launch-prefix of sim_node and gait_node, e.g. 'taskset -c 0': both on one CPU, lock-step is faster (run_scenario --cpu; scripts/demo.sh sets it on a machine with two CPUs or more)"/>
 
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find omni_gait)/urdf/omni_gait.urdf"/>
 
-  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log" launch-prefix="$(arg node_prefix)">
+  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log">
     <param name="lockstep" value="true"/>
     <param name="real_time_factor" value="0.0"/>
     <param name="lockstep_timeout" value="30.0"/>
@@ -31,7 +30,7 @@
     <param name="gait_config" value="$(arg config)"/>   <!-- starts in its halt pose, as run_scenario's runs -->
   </node>
 
-  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log" launch-prefix="$(arg node_prefix)">
+  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
     <rosparam command="load" file="$(arg config)"/>
     <param name="cmd_timeout" value="3600.0"/>   <!-- the runner sends each command once -->
   </node>

@@ -26,21 +26,14 @@ tour=$repo/test/scenarios/demo_tour.yaml
 report=/tmp/omni_gait_demo_tour.json
 trajectory=/tmp/omni_gait_demo_tour.csv
 launch_args=()
-prefix_given=false
 for a in "$@"; do
   case $a in
     tour:=*) tour=${a#tour:=} ;;
     report:=*) report=${a#report:=} ;;
     trajectory:=*) trajectory=${a#trajectory:=} ;;
-    node_prefix:=*) prefix_given=true; launch_args+=("$a") ;;
     *) launch_args+=("$a") ;;
   esac
 done
-# sim_node and gait_node on one CPU (the first this shell may use) when there are two or more:
-# lock-step is faster (run_scenario --cpu); node_prefix:= given on the command line wins.
-if ! $prefix_given && [ "$(nproc)" -ge 2 ] && command -v taskset >/dev/null; then
-  launch_args+=("node_prefix:=taskset -c $(taskset -pc $$ | sed 's/.*: *//; s/[,-].*//')")
-fi
 mkdir -p "$ROS_HOME"
 log=$ROS_HOME/omni_gait_demo_launch.log
 echo "demo: walking demo (master on port $port, launch log $log); report $report, path $trajectory" >&2

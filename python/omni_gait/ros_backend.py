@@ -112,10 +112,10 @@ def claim_cpu(choice):
 
     Why (measured on this project's 2-core VM, README "Tests and benchmarks"): in lock-step each
     control period is a chain of wake-ups (sim_node -> gait_node's network thread -> its control
-    thread -> its publisher thread -> sim_node's network thread -> sim_node), and waking a thread
-    on an idle, halted vCPU costs the hypervisor's wake-up latency: sim_node waited 0.42-0.49 ms per
-    period for targets that gait_node had sent 25 us after the clock reached it. On one CPU the
-    wake-ups stay local. The physics, the ticks and the messages are the same, and so is the report.
+    thread -> its publisher thread -> sim_node's network thread -> sim_node); a wake-up across the
+    two vCPUs costs about 25 us there, on one CPU 2-5 us (bench_wakeup), and forward.yaml's
+    periods take 0.14 ms less with both nodes on one CPU (14.5-14.9x real time against 11.8-12.2x).
+    The physics, the ticks and the messages are the same, and so is the report.
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
@@ -555,7 +555,10 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            cpu, cpu_lock = claim_cpu(getattr(args, 'cpu', 'auto'))
+            # auto with robot_state_publisher: none (it wakes with every joint_states message, on
+            # sim_node's CPU, and lock-step got slower pinned: demo_tour 8.9x against 10.7x).
+            choice = getattr(args, 'cpu', 'auto')
+            cpu, cpu_lock = claim_cpu('off' if choice == 'auto' and args.rsp else choice)
             lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu)
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],

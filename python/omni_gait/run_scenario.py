@@ -58,8 +58,9 @@ def main(argv):
     ap.add_argument('--rsp', action='store_true', help='also start robot_state_publisher')
     ap.add_argument('--cpu', default=os.environ.get('OMNI_GAIT_CPU', 'auto'),
                     help='ROS backend: run sim_node and gait_node on this one CPU (a number), or auto (the first '
-                    'CPU no other run claims, when there are at least two) or off; default $OMNI_GAIT_CPU, else '
-                    'auto. Lock-step is faster with both on one CPU (thread wake-ups stay local); the report is '
+                    'CPU no other run claims, when there are at least two, and not with --rsp) or off; default '
+                    '$OMNI_GAIT_CPU, else auto. Lock-step is faster with both on one CPU (thread wake-ups stay '
+                    'local; not with robot_state_publisher, which then wakes on that CPU too); the report is '
                     'the same')
     ap.add_argument('--in-process', action='store_true',
                     help='run the scenario in walk_probe (engine and simulator core in one process, no ROS '
