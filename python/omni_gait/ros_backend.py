@@ -104,7 +104,7 @@ def check_cpu(choice):
     return None
 
 
-def claim_cpu(choice):
+def claim_cpu(choice, lock_dir=None):
     """The CPU that sim_node and gait_node share for the run (--cpu, checked by check_cpu()), as
     (cpu, lock): `lock` is an open file holding an exclusive flock on /tmp/omni_gait_cpu<N>.lock,
     which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
@@ -119,7 +119,8 @@ def claim_cpu(choice):
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
-    every CPU is claimed. A number: that CPU, claimed or not (asked for)."""
+    every CPU is claimed. A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
+    files are (default: the temporary directory; a test uses its own)."""
     if choice == 'off':
         return None, None
     if choice != 'auto':
@@ -130,7 +131,7 @@ def claim_cpu(choice):
     import fcntl
     for cpu in cpus:
         try:
-            f = open(os.path.join(tempfile.gettempdir(), 'omni_gait_cpu%d.lock' % cpu), 'a')
+            f = open(os.path.join(lock_dir or tempfile.gettempdir(), 'omni_gait_cpu%d.lock' % cpu), 'a')
         except OSError:   # another user's lock file: taken as claimed
             continue
         try:

@@ -531,19 +531,22 @@ class Malformed(unittest.TestCase):
         from omni_gait import ros_backend
         import shutil
         cpus = sorted(os.sched_getaffinity(0))
+        locks = tempfile.mkdtemp(prefix='omni_gait_test_cpu_')   # not the runs' own: tests run concurrently
         if len(cpus) < 2 or shutil.which('taskset') is None:
-            self.assertEqual(ros_backend.claim_cpu('auto'), (None, None))
+            self.assertEqual(ros_backend.claim_cpu('auto', locks), (None, None))
             self.skipTest('one CPU or no taskset: auto never pins')
-        claims = [ros_backend.claim_cpu('auto') for _ in cpus]
+        claims = [ros_backend.claim_cpu('auto', locks) for _ in cpus]
         try:
             self.assertEqual(sorted(c for c, _ in claims), cpus)
-            self.assertEqual(ros_backend.claim_cpu('auto'), (None, None))   # every CPU claimed
-            self.assertEqual(ros_backend.claim_cpu(str(cpus[0])), (cpus[0], None))   # asked for: given
-            self.assertEqual(ros_backend.claim_cpu('off'), (None, None))
+            self.assertEqual(ros_backend.claim_cpu('auto', locks), (None, None))   # every CPU claimed
+            self.assertEqual(ros_backend.claim_cpu(str(cpus[0]), locks), (cpus[0], None))   # asked for: given
+            self.assertEqual(ros_backend.claim_cpu('off', locks), (None, None))
         finally:
             for _, lock in claims:
-                lock.close()
-        again, lock = ros_backend.claim_cpu('auto')
+                if lock is not None:
+                    lock.close()
+        again, lock = ros_backend.claim_cpu('auto', locks)
+        self.assertIsNotNone(lock)
         lock.close()
         self.assertEqual(again, cpus[0])
 
