@@ -5,7 +5,10 @@ open-loop gait and is survived with config/feedback_sagittal.yaml (measured with
 open loop falls from 2.5 N s at this phase, the feedback survives 3.1). With config/feedback.yaml
 (off) the closed-loop run is the open loop's, bit for bit. The 2 cm board 2 m ahead (the reference
 learned on the way): config/feedback_board.yaml crosses it, open loop falls and
-config/feedback_sagittal.yaml stops in front of it.
+config/feedback_sagittal.yaml stops in front of it. A 3.2 N s push to the left at the phase where open
+loop is weakest sideways (t = 12.2044 s) fells open loop and feedback_sagittal.yaml (no lateral action)
+and is survived with config/feedback_balance.yaml (its lateral gains; push_bisect.py: it survives 4.6
+N s there, open loop 2.6).
 """
 import json
 import os
@@ -77,6 +80,17 @@ class FeedbackPush(unittest.TestCase):
         self.assertTrue(open_loop['fell'], 'open loop did not fall: the board no longer tests anything')
         self.assertFalse(general['fell'])
         self.assertLess(x['sagittal'], 2.0, 'feedback_sagittal.yaml crossed the board: the README says it does not')
+
+    def test_a_side_push_is_survived_with_the_lateral_gains(self):
+        side = ['--segment', '0,0,0,17', '--push', '12.2044,base_link,0,3.2,0,0.05']
+        open_loop = run(scene=side)
+        sagittal = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'), scene=side)
+        balance = run('--feedback', os.path.join(PKG, 'config', 'feedback_balance.yaml'), scene=side)
+        print('side push: open loop fell %s, sagittal fell %s, balance fell %s' % (
+            open_loop['fell'], sagittal['fell'], balance['fell']))
+        self.assertTrue(open_loop['fell'], 'open loop survived: the push no longer tests anything')
+        self.assertTrue(sagittal['fell'], 'feedback_sagittal.yaml survived: the lateral gains are not what saves it')
+        self.assertFalse(balance['fell'], 'feedback_balance.yaml fell at %s s' % balance['fall_time'])
 
 
 if __name__ == '__main__':
