@@ -76,13 +76,17 @@ int main(int argc, char** argv) {
   std::printf("%d round trips (two wake-ups each), %.0f us idle gap before each, CPUs allowed: %zu\n", n, gap,
               cpus.size());
   double med = 0.0, p90 = 0.0;
-  roundTrips(cpus[0], cpus[0], n, gap, &med, &p90);
+  bool pinned = roundTrips(cpus[0], cpus[0], n, gap, &med, &p90);
   std::printf("same CPU (%d):         median %7.1f us   p90 %7.1f us\n", cpus[0], med, p90);
-  if (cpus.size() < 2) {
+  if (cpus.size() >= 2) {
+    pinned &= roundTrips(cpus[0], cpus[1], n, gap, &med, &p90);
+    std::printf("two CPUs (%d and %d):   median %7.1f us   p90 %7.1f us\n", cpus[0], cpus[1], med, p90);
+  } else {
     std::printf("one CPU: no cross-CPU figure\n");
-    return 0;
   }
-  roundTrips(cpus[0], cpus[1], n, gap, &med, &p90);
-  std::printf("two CPUs (%d and %d):   median %7.1f us   p90 %7.1f us\n", cpus[0], cpus[1], med, p90);
+  if (!pinned) {
+    std::fprintf(stderr, "bench_wakeup: a thread could not be pinned to its CPU: the figures do not say which CPUs ran it\n");
+    return 1;
+  }
   return 0;
 }

@@ -104,7 +104,7 @@ def check_cpu(choice):
     return None
 
 
-def claim_cpu(choice, lock_dir=None):
+def claim_cpu(choice, rsp=False, lock_dir=None):
     """The CPU that sim_node and gait_node share for the run (--cpu, checked by check_cpu()), as
     (cpu, lock): `lock` is an open file holding an exclusive flock on /tmp/omni_gait_cpu<N>.lock,
     which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
@@ -119,12 +119,16 @@ def claim_cpu(choice, lock_dir=None):
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
-    every CPU is claimed. A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
+    every CPU is claimed, and none with `rsp` (robot_state_publisher in the run: it wakes with every
+    joint_states message, on sim_node's CPU, and lock-step got slower pinned: demo_tour 8.9x against
+    10.7x). A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
     files are (default: the temporary directory; a test uses its own)."""
     if choice == 'off':
         return None, None
     if choice != 'auto':
         return int(choice), None
+    if rsp:
+        return None, None
     cpus = sorted(os.sched_getaffinity(0))
     if len(cpus) < 2 or shutil.which('taskset') is None:
         return None, None
@@ -556,10 +560,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            # auto with robot_state_publisher: none (it wakes with every joint_states message, on
-            # sim_node's CPU, and lock-step got slower pinned: demo_tour 8.9x against 10.7x).
-            choice = getattr(args, 'cpu', 'auto')
-            cpu, cpu_lock = claim_cpu('off' if choice == 'auto' and args.rsp else choice)
+            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp)
             lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu)
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],

@@ -527,25 +527,26 @@ class Malformed(unittest.TestCase):
 
     def test_cpu_auto_claims_a_free_cpu_per_run(self):
         """--cpu auto: concurrent runs get different CPUs (each holds a lock on its CPU for the run),
-        none when all are claimed, and a CPU is free again when its run ends."""
+        none when all are claimed or with --rsp, and a CPU is free again when its run ends."""
         from omni_gait import ros_backend
         import shutil
         cpus = sorted(os.sched_getaffinity(0))
         locks = tempfile.mkdtemp(prefix='omni_gait_test_cpu_')   # not the runs' own: tests run concurrently
         if len(cpus) < 2 or shutil.which('taskset') is None:
-            self.assertEqual(ros_backend.claim_cpu('auto', locks), (None, None))
+            self.assertEqual(ros_backend.claim_cpu('auto', lock_dir=locks), (None, None))
             self.skipTest('one CPU or no taskset: auto never pins')
-        claims = [ros_backend.claim_cpu('auto', locks) for _ in cpus]
+        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # with --rsp
+        claims = [ros_backend.claim_cpu('auto', lock_dir=locks) for _ in cpus]
         try:
             self.assertEqual(sorted(c for c, _ in claims), cpus)
-            self.assertEqual(ros_backend.claim_cpu('auto', locks), (None, None))   # every CPU claimed
-            self.assertEqual(ros_backend.claim_cpu(str(cpus[0]), locks), (cpus[0], None))   # asked for: given
-            self.assertEqual(ros_backend.claim_cpu('off', locks), (None, None))
+            self.assertEqual(ros_backend.claim_cpu('auto', lock_dir=locks), (None, None))   # every CPU claimed
+            self.assertEqual(ros_backend.claim_cpu(str(cpus[0]), lock_dir=locks), (cpus[0], None))   # asked for: given
+            self.assertEqual(ros_backend.claim_cpu('off', lock_dir=locks), (None, None))
         finally:
             for _, lock in claims:
                 if lock is not None:
                     lock.close()
-        again, lock = ros_backend.claim_cpu('auto', locks)
+        again, lock = ros_backend.claim_cpu('auto', lock_dir=locks)
         self.assertIsNotNone(lock)
         lock.close()
         self.assertEqual(again, cpus[0])
