@@ -82,6 +82,12 @@ if(OMNI_GAIT_BUILD_NODE)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
 include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
+# After the binding: nodelet's configuration finds Debian's pluginlib, whose ament configuration
+# finds Python 3 (the interpreter only), and a pybind11 found after that would look for Python
+# that way and miss its headers.
+if(TARGET sim_node AND TARGET gait_node)
+  include(cmake/nodelets.cmake)       # both nodes as nodelets in one shared library
+endif()
 
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 # What the installed programs and launch files read at run time, in the package's share folder as in

@@ -25,6 +25,7 @@
   <depend>yaml-cpp</depend>
   <depend>liburdfdom-dev</depend>
   <depend>libode-dev</depend>
+  <depend>nodelet</depend>  <!-- src/nodelets: sim_node and gait_node as nodelets (Debian's libnodeletlib-dev) -->
   <depend>assimp</depend>  <!-- Debian's libassimp-dev: the simulator's mesh-only collisions (mesh_bounds.h) -->
 
   <build_depend>message_generation</build_depend>
@@ -37,4 +38,8 @@
 
   <test_depend>rostest</test_depend>
   <test_depend>gtest</test_depend>
+
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -4,7 +4,7 @@
 if(CATKIN_ENABLE_TESTING AND TARGET sim_node AND TARGET gait_node)
   file(GLOB _omni_gait_fault_tests ${PROJECT_SOURCE_DIR}/test/faults/*.test)
   foreach(_t ${_omni_gait_fault_tests})
-    add_rostest(${_t} DEPENDENCIES sim_node gait_node walk_probe gait_pattern)
+    add_rostest(${_t} DEPENDENCIES sim_node gait_node omni_gait_nodelets nodelet_host walk_probe gait_pattern)
   endforeach()
 endif()
 if(CATKIN_ENABLE_TESTING AND TARGET omni_gait_node_lib AND EXISTS "${PROJECT_SOURCE_DIR}/test/faults/test_faults_units.cpp")

@@ -18,7 +18,7 @@ target_include_directories(omni_gait_sim PUBLIC src/sim ${EIGEN3_INCLUDE_DIR} ${
 # start pose (sim_robot.h).
 target_link_libraries(omni_gait_sim PUBLIC omni_gait_robot omni_gait_mesh ${ODE_LINK_LIBRARIES} ${URDFDOM_LINK_LIBRARIES} yaml-cpp)
 
-add_executable(sim_node src/sim/sim_node.cpp)
+add_executable(sim_node src/sim/sim_node_main.cpp src/sim/sim_node.cpp)
 target_include_directories(sim_node PRIVATE ${catkin_INCLUDE_DIRS})
 target_link_libraries(sim_node omni_gait_sim omni_gait_yaml ${catkin_LIBRARIES})
 add_dependencies(sim_node ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
@@ -48,6 +48,8 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(test/sim/sim_hold.test DEPENDENCIES test_sim_node)
   if(OMNI_GAIT_BUILD_NODE AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/node.cmake")
     add_rostest(test/sim/sim_gait_lockstep.test DEPENDENCIES test_sim_node)  # needs gait_node
+    # as nodelets (cmake/nodelets.cmake, included after this file)
+    add_rostest(test/sim/sim_gait_nodelets.test DEPENDENCIES test_sim_node omni_gait_nodelets)
   endif()
   target_include_directories(test_sim_node PRIVATE ${catkin_INCLUDE_DIRS})
   target_link_libraries(test_sim_node ${catkin_LIBRARIES})

@@ -16,7 +16,7 @@ pkgs=(g++ cmake make pkg-config ros-core-dev libroscpp-dev catkin python3-rostes
   libode-dev libassimp-dev liburdfdom-dev liburdfdom-tools libeigen3-dev libyaml-cpp-dev libgtest-dev
   libbenchmark-dev ros-robot-state-publisher python3-yaml python3-matplotlib python3-numpy
   python3-std-msgs python3-geometry-msgs python3-sensor-msgs python3-nav-msgs python3-std-srvs python3-rosgraph-msgs
-  python3-optuna python3-sqlalchemy python3-sklearn python3-psycopg2 pybind11-dev python3-dev python3-rosbag)
+  python3-optuna python3-sqlalchemy python3-sklearn python3-psycopg2 pybind11-dev python3-dev python3-rosbag libnodeletlib-dev libnodeletlib-tools)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p")

@@ -41,6 +41,8 @@ class NodeDied(Exception):
     """roslaunch exited: a required node (sim_node, gait_node) died; node_failure() says which."""
 
 
+# The process of `--nodes nodelets` (nodelet_host): sim_node and gait_node run in it as nodelets.
+MANAGER = 'omni_gait_manager'
 ANSI = re.compile(r'\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07')
 
 
@@ -56,10 +58,17 @@ def node_failure(log):
     codes = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', text)
     fatal = [m.strip() for m in re.findall(r'\[FATAL\] \[[^\]]*\]: (.*)', text)]
     node = died[0] if died else None
-    what = '%s died' % node if node else 'roslaunch exited'
+    host = None
+    if node == MANAGER:   # --nodes nodelets: the nodelet whose FATAL line it is
+        host = node
+        node = next((n for n in ('sim_node', 'gait_node') for f in fatal if f.startswith(n + ':')), None)
+    what = '%s died' % node if node else ('%s died' % host if host else 'roslaunch exited')
+    how = ['nodelet of %s' % host] if host and node else []
     if codes:
         c = int(codes[0])
-        what += ' (%s)' % ('killed by signal %d' % -c if c < 0 else 'exit status %d' % c)
+        how.append('killed by signal %d' % -c if c < 0 else 'exit status %d' % c)
+    if how:
+        what += ' (%s)' % ', '.join(how)
     if fatal:
         mine = [f for f in fatal if node and f.startswith(node + ':')]
         return '%s: %s' % (what, (mine or fatal)[0])
@@ -147,7 +156,7 @@ def claim_cpu(choice, rsp=False, lock_dir=None):
     return None, None
 
 
-def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None):
+def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets=False):
     robot = as_robot(robot, pkg)
     servo_path, gait_path, sim_config = write_merged_configs(tmp, pkg, scenario, gait_config, robot)
 
@@ -168,19 +177,33 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None):
     prefix = ' launch-prefix="taskset -c %d"' % cpu if cpu is not None else ''
     rsp_xml = ('  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">\n'
                '    <param name="publish_frequency" value="100"/>\n  </node>\n') if rsp else ''
-    xml = """<launch>
-  <param name="use_sim_time" value="true"/>
-  <param name="robot_description" textfile="%(urdf)s"/>
-  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
+    desc = '<rosparam command="load" file="%s"/>' % robot.description if robot.description else ''
+    if nodelets:
+        # Both as nodelets in one process, nodelet_host, which loads them itself (no loader
+        # processes: each would be one more /clock subscriber); their parameters under /sim_node/
+        # and /gait_node/ as the executables read them.
+        nodes = """  <rosparam ns="sim_node" command="load" file="%(sim)s"/>
+  <group ns="gait_node">
+    %(desc)s<rosparam command="load" file="%(gait)s"/>
+  </group>
+  <node pkg="omni_gait" type="nodelet_host" name="%(manager)s" required="true" output="log"%(prefix)s
+        args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet"/>
+"""
+    else:
+        nodes = """  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
     <rosparam command="load" file="%(sim)s"/>
   </node>
   <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log"%(prefix)s>
-%(desc)s    <rosparam command="load" file="%(gait)s"/>
+    %(desc)s<rosparam command="load" file="%(gait)s"/>
   </node>
-%(rsp)s</launch>
-""" % {'urdf': robot.urdf, 'sim': sim_path, 'gait': gait_path, 'rsp': rsp_xml,
-       'desc': '    <rosparam command="load" file="%s"/>\n' % robot.description if robot.description else '',
-       'prefix': prefix}
+"""
+    nodes = nodes % {'sim': sim_path, 'gait': gait_path, 'desc': desc + '\n    ' if desc else '',
+                     'prefix': prefix, 'manager': MANAGER}
+    xml = """<launch>
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="%(urdf)s"/>
+%(nodes)s%(rsp)s</launch>
+""" % {'urdf': robot.urdf, 'nodes': nodes, 'rsp': rsp_xml}
     path = os.path.join(tmp, 'scenario.launch')
     with open(path, 'w') as f:
         f.write(xml)
@@ -293,6 +316,8 @@ class Runner(Recorder):
     """The lock-step run through ROS: publishes the commands at sim_node's holds, records gait_node's targets, calls the
     pushes, and records the ground truth, gait states and joints of every tick (the Recorder)."""
 
+    gait_process = '/gait_node'   # the process of gait_node's /clock subscription (run())
+
     # ---- ROS setup
     def wait_service(self, srv, end, alive):
         """Until the master knows service `srv` (NodeDied as soon as `alive()` is false)."""
@@ -353,7 +378,7 @@ class Runner(Recorder):
                 raise NodeDied()
             if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
                     self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.clock_subscribed('/gait_node')):
+                    self.tgt_sub.get_num_connections() >= 1 and self.clock_subscribed(self.gait_process)):
                 break
             time.sleep(0.01)
         else:
@@ -561,7 +586,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
             cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp)
-            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu)
+            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes == 'nodelets')
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],
                                           stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
@@ -579,6 +604,9 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
                 time.sleep(0.05)
         t0 = time.time()
         r = Runner(s, fall[0], fall[1], args.quiet, robot.leg_joints())
+        # The process whose /clock subscription is gait_node's: the manager's with nodelets (the
+        # master knows processes, not nodelets).
+        r.gait_process = '/' + MANAGER if args.nodes == 'nodelets' and not args.attach else '/gait_node'
         alive = (lambda: launch.poll() is None) if launch is not None else (lambda: True)
         r.connect(timeout=60.0, alive=alive)
         if args.bag:

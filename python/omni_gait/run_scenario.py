@@ -3,11 +3,13 @@
     rosrun omni_gait run_scenario FILE.yaml [--report PATH] [--config GAIT.yaml] [--urdf ROBOT.urdf]
                                             [--robot ROBOT.yaml] [--servo-config SERVO.yaml] [--quiet]
                                             [--keep-logs] [--attach] [--rsp] [--in-process] [--no-check] [--bag FILE]
-                                            [--feedback FEEDBACK.yaml]
+                                            [--feedback FEEDBACK.yaml] [--nodes nodelets|separate]
+                                            [--cpu auto|off|N]
 
 Starts its own ROS master on a free port (parallel runs do not collide), sim_node (lock-step, as
 fast as possible, the scenario's obstacles and servo overrides), gait_node (config/nimbro_op_sim.yaml
-or --config, plus the scenario's gait_params), drives cmd_vel / walk_in_place
+or --config, plus the scenario's gait_params), both as nodelets in one process (nodelet_host; with
+--nodes separate the two executables), drives cmd_vel / walk_in_place
 on the scenario's schedule in simulated time, applies its pushes through sim_node's ~push, records
 sim_node's ~ground_truth and ~fallen, and writes a JSON report. --attach: use the running master and
 the nodes already started (launch/demo.launch); the scenario may then not set gait_params, servo or
@@ -62,6 +64,10 @@ def main(argv):
                     '$OMNI_GAIT_CPU, else auto. Lock-step is faster with both on one CPU (thread wake-ups stay '
                     'local; not with robot_state_publisher, which then wakes on that CPU too); the report is '
                     'the same')
+    ap.add_argument('--nodes', choices=('nodelets', 'separate'), default='nodelets',
+                    help='ROS backend: sim_node and gait_node as nodelets in one process (nodelets, the default: '
+                    'omni_gait/SimNodelet and omni_gait/GaitNodelet in nodelet_host, their messages to each '
+                    'other skip the network) or as the two executables (separate); the report is the same')
     ap.add_argument('--in-process', action='store_true',
                     help='run the scenario in walk_probe (engine and simulator core in one process, no ROS '
                     'nodes): same schedule, same report, for fast searches')

@@ -62,12 +62,7 @@ std::uint8_t toMsg(Support s) {
 
 GaitNode::GaitNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
 
-GaitNode::~GaitNode() {
-  stop_ = true;
-  if (control_thread_.joinable()) control_thread_.join();
-  stopPublishing();
-  if (param_thread_.joinable()) param_thread_.join();
-}
+GaitNode::~GaitNode() { stop(); }
 
 bool GaitNode::init(std::string* error) {
   // Parameters first: ~joint_names is needed to read the URDF.
@@ -196,7 +191,6 @@ bool GaitNode::init(std::string* error) {
   odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", 10);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &GaitNode::cmdCallback, this,
                            ros::TransportHints().tcpNoDelay());
-  walk_srv_ = pnh_.advertiseService("walk_in_place", &GaitNode::walkInPlaceCallback, this);
   js_sub_ = nh_.subscribe("joint_states", 1, &GaitNode::jointStatesCallback, this,
                           ros::TransportHints().tcpNoDelay());
   updateImuSubscription(params_.feedback.enabled);
@@ -206,6 +200,9 @@ bool GaitNode::init(std::string* error) {
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     clock_sub_ = nh_.subscribe(ops);
   }
+  // Last: a client that sees ~walk_in_place finds every subscription above in place (in a nodelet
+  // manager the master shows the process's /clock subscription, not this node's).
+  walk_srv_ = pnh_.advertiseService("walk_in_place", &GaitNode::walkInPlaceCallback, this);
 
   int arm_joints = static_cast<int>(layout_.slots.size()) - 2 * LegJoints::kSize;
   ROS_INFO("gait_node: robot '%s', %d leg and %d arm joints, thigh %.4f m, shank %.4f m, %.1f Hz on %s",
@@ -217,15 +214,23 @@ bool GaitNode::init(std::string* error) {
 void GaitNode::run() {
   ros::AsyncSpinner spinner(1);  // cmd_vel and ~walk_in_place
   spinner.start();
+  start();
+  ros::waitForShutdown();
+  stop();
+  spinner.stop();
+}
+
+void GaitNode::start() {
   param_thread_ = std::thread(&GaitNode::paramLoop, this);
   publish_thread_ = std::thread(&GaitNode::publishLoop, this);  // before the first tick
   control_thread_ = std::thread(&GaitNode::controlLoop, this);
-  ros::waitForShutdown();
+}
+
+void GaitNode::stop() {
   stop_ = true;
-  control_thread_.join();
+  if (control_thread_.joinable()) control_thread_.join();
   stopPublishing();
-  param_thread_.join();
-  spinner.stop();
+  if (param_thread_.joinable()) param_thread_.join();
 }
 
 // ---------------------------------------------------------------- callbacks (spinner thread)

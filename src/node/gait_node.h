@@ -72,8 +72,14 @@ class GaitNode {
   /// Reads robot_description and the private parameters, builds the engine and the ROS
   /// interfaces. false with one line in `*error` on bad input (not real-time safe).
   bool init(std::string* error);
-  /// Runs until ROS shuts down.
+  /// Runs until ROS shuts down: start(), one spinner thread for the callbacks of the global
+  /// queue (cmd_vel, joint_states, ~walk_in_place), stop() (the executable gait_node).
   void run();
+  /// Starts the control, publisher and parameter threads and returns; the callbacks of nh's and
+  /// pnh's queue are served by the caller (the nodelet: its manager's threads).
+  void start();
+  /// Ends and joins the threads that start() began (also when ROS shuts down first); idempotent.
+  void stop();
 
  private:
   /// The live settings as the tick uses them.

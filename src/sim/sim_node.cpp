@@ -1,28 +1,6 @@
-// sim_node: the ROS face of the simulator core (simulator.h). It owns time: it publishes /clock,
-// so every other node runs with use_sim_time. One thread: ROS callbacks run between control
-// periods, never during physics, so a lock-stepped run is deterministic.
-//
-// Every control period (~control_period, default 0.01 s) of physics it publishes /clock,
-// joint_states, imu, ~ground_truth, tf world -> base_link and (on change, latched) ~fallen.
-// ~lockstep: it then waits (~lockstep_timeout wall seconds, then warns and goes on) for a
-// joint_targets message stamped at or after the time just published (an unstamped message counts
-// as stamped now). At start it waits for a joint_targets publisher and then runs the first period
-// (0 -> control_period) unasked. Otherwise it paces itself to ~real_time_factor (1 = real time,
-// 0 = as fast as possible).
-// Holds (lock-step): ~hold (omni_gait/Hold) names a control period at which sim_node, once it has
-// that period's targets, waits until the next ~hold call before it simulates on (at most
-// ~lockstep_timeout, then it warns and goes on); with ~hold_at_start it also waits before the first
-// period. run_scenario uses them to act at exact ticks while gait_node's targets reach sim_node
-// directly.
-//
-// The robot: robot_description (URDF) and ~robot_config (its robot description, robot.yaml:
-// joint_names, joint_offsets; default: the canonical joint names, no offsets), read by the robot
-// layer as gait_node reads them: the servos get their settings by role (~servo_config's roles:),
-// the stiff preset goes to the leg joints, the two legs (below the hip yaw joints) collide with
-// each other, and the robot starts in the halt pose of ~gait_config (a gait parameter file,
-// default Table I) with ~sim_config's start_positions on top. Without ~robot_config a URDF the
-// robot layer cannot read still simulates (warned once): no roles, no leg self-collision, joints
-// at 0 but for start_positions.
+// The simulator's ROS face: see sim_node.h.
+#include "sim_node.h"
+
 #include <chrono>
 #include <cstdio>
 #include <geometry_msgs/TransformStamped.h>
@@ -40,6 +18,7 @@
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
 
+#include <atomic>
 #include <cmath>
 #include <memory>
 #include <set>
@@ -71,10 +50,13 @@ class WallThrottle {
   ros::WallTime last_;
 };
 
-class SimNode {
+}  // namespace
+
+class SimNode::Impl {
  public:
-  SimNode(ros::NodeHandle& nh, ros::NodeHandle& pnh, std::unique_ptr<Simulator> sim)
-      : nh_(nh), pnh_(pnh), sim_(std::move(sim)) {
+  Impl(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, std::unique_ptr<Simulator> sim,
+       ros::CallbackQueue* queue)
+      : nh_(nh), pnh_(pnh), sim_(std::move(sim)), queue_(queue) {
     pnh_.param("real_time_factor", rtf_, 1.0);
     pnh_.param("lockstep", lockstep_, false);
     pnh_.param("lockstep_timeout", lockstep_timeout_, 1.0);
@@ -96,12 +78,12 @@ class SimNode {
     fall_reason_pub_ = pnh_.advertise<std_msgs::String>("fall_reason", 1, true);
     // A deep queue: in lock-step the node reads it only between control periods, and a flood
     // from another publisher must not push the gait node's target of a period out of it.
-    target_sub_ = nh_.subscribe("joint_targets", kTargetQueue, &SimNode::onTargets, this,
+    target_sub_ = nh_.subscribe("joint_targets", kTargetQueue, &Impl::onTargets, this,
                                 ros::TransportHints().tcpNoDelay());
-    push_srv_ = pnh_.advertiseService("push", &SimNode::onPush, this);
-    hold_srv_ = pnh_.advertiseService("hold", &SimNode::onHold, this);
-    reset_srv_ = pnh_.advertiseService("reset", &SimNode::onReset, this);
-    torque_srv_ = pnh_.advertiseService("torque", &SimNode::onTorque, this);
+    push_srv_ = pnh_.advertiseService("push", &Impl::onPush, this);
+    hold_srv_ = pnh_.advertiseService("hold", &Impl::onHold, this);
+    reset_srv_ = pnh_.advertiseService("reset", &Impl::onReset, this);
+    torque_srv_ = pnh_.advertiseService("torque", &Impl::onTorque, this);
 
     joints_.name.resize(sim_->numJoints());
     for (int j = 0; j < sim_->numJoints(); ++j) joints_.name[j] = sim_->jointName(j);
@@ -130,12 +112,12 @@ class SimNode {
     // the targets and callbacks, the physics, publishing [s].
     double wall_wait = 0.0, wall_physics = 0.0, wall_publish = 0.0;
     const long period0 = period_;
-    while (ros::ok()) {
+    while (running()) {
       const auto w0 = std::chrono::steady_clock::now();
       if (lockstep_ && !first) waitForTargets();
-      else ros::getGlobalCallbackQueue()->callAvailable();
+      else queue_->callAvailable();
       first = false;
-      if (!ros::ok()) break;
+      if (!running()) break;
       const auto w1 = std::chrono::steady_clock::now();
       wall_wait += std::chrono::duration<double>(w1 - w0).count();
       bool blew_up = false;
@@ -175,7 +157,11 @@ class SimNode {
                    lockstep_ ? " (lock-step: for the targets and ~hold)" : " (callbacks and the real-time pace)");
   }
 
+  void requestStop() { stop_ = true; }
+
  private:
+  bool running() const { return !stop_ && ros::ok(); }
+
   /// Lock-step start: waits (~lockstep_start_timeout wall seconds) until a node publishes
   /// joint_targets, repeating /clock = 0 for late subscribers. The first control period then runs
   /// on the start pose's targets: ROS takes time 0 as "no time yet", so the first tick a gait node
@@ -183,9 +169,9 @@ class SimNode {
   void waitForTargetPublisher() {
     const ros::WallTime start = ros::WallTime::now();
     ros::WallTime last_clock = start;
-    while (ros::ok() && target_sub_.getNumPublishers() == 0 &&
+    while (running() && target_sub_.getNumPublishers() == 0 &&
            (ros::WallTime::now() - start).toSec() < lockstep_start_timeout_) {
-      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.01));
+      queue_->callAvailable(ros::WallDuration(0.01));
       if ((ros::WallTime::now() - last_clock).toSec() > 0.1) {
         clock_pub_.publish(clock_);
         joint_pub_.publish(joints_);  // the same state again, for a node that (re)starts now
@@ -195,14 +181,14 @@ class SimNode {
     if (target_sub_.getNumPublishers() == 0)
       ROS_WARN("sim_node: lock-step: nobody publishes joint_targets after %.1f s; starting anyway", lockstep_start_timeout_);
     ros::WallDuration(0.05).sleep();  // let the publisher's side of the connection settle
-    ros::getGlobalCallbackQueue()->callAvailable();
+    queue_->callAvailable();
   }
 
   /// While ~hold names the current period: serves callbacks (the pushes and the ~hold call that
   /// releases it) for at most ~lockstep_timeout wall seconds, then warns and goes on.
   void waitWhileHeld() {
     const ros::WallTime start = ros::WallTime::now();
-    while (ros::ok() && hold_tick_ == period_) {
+    while (running() && hold_tick_ == period_) {
       if ((ros::WallTime::now() - start).toSec() > lockstep_timeout_) {
         ++lockstep_timeouts_;
         if (lockstep_log_()) ROS_WARN("sim_node: lock-step: held at t = %.3f s for %.2f s wall without a ~hold call; "
@@ -210,7 +196,7 @@ class SimNode {
         hold_tick_ = -1;
         break;
       }
-      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+      queue_->callAvailable(ros::WallDuration(0.001));
     }
   }
 
@@ -236,8 +222,8 @@ class SimNode {
     const ros::Time now = clock_.clock;
     const ros::WallTime start = ros::WallTime::now();
     ros::WallTime last_clock = start;
-    ros::getGlobalCallbackQueue()->callAvailable();
-    while (ros::ok() && last_target_stamp_ < now) {
+    queue_->callAvailable();
+    while (running() && last_target_stamp_ < now) {
       if ((ros::WallTime::now() - start).toSec() > lockstep_timeout_) {
         ++lockstep_timeouts_;
         if (lockstep_log_()) ROS_WARN("sim_node: lock-step: no joint_targets stamped >= %.3f s within %.2f s wall; "
@@ -245,7 +231,7 @@ class SimNode {
                           static_cast<unsigned long>(lockstep_timeouts_));
         break;
       }
-      ros::getGlobalCallbackQueue()->callAvailable(ros::WallDuration(0.001));
+      queue_->callAvailable(ros::WallDuration(0.001));
       if ((ros::WallTime::now() - last_clock).toSec() > 0.1) {  // for subscribers that missed it
         clock_pub_.publish(clock_);
         joint_pub_.publish(joints_);  // the same state again, for a node that (re)starts now
@@ -393,6 +379,8 @@ class SimNode {
 
   ros::NodeHandle nh_, pnh_;
   std::unique_ptr<Simulator> sim_;
+  ros::CallbackQueue* queue_;      ///< nh_'s and pnh_'s callback queue, served between control periods
+  std::atomic<bool> stop_{false};  ///< requestStop()
   double rtf_ = 1.0, lockstep_timeout_ = 1.0, lockstep_start_timeout_ = 30.0, control_period_ = 0.01;
   bool lockstep_ = false, publish_tf_ = true;
   long period_ = 0;      ///< control periods simulated since the start (the one waited for in lock-step)
@@ -420,6 +408,8 @@ class SimNode {
   nav_msgs::Odometry odom_;
   geometry_msgs::TransformStamped tf_;
 };
+
+namespace {
 
 /// Reads ~obstacles (a list of {name, size: [x y z], pose: [x y z roll pitch yaw]}).
 bool readObstacles(const XmlRpc::XmlRpcValue& v, std::vector<Obstacle>* out, std::string* error) {
@@ -455,36 +445,38 @@ bool readObstacles(const XmlRpc::XmlRpcValue& v, std::vector<Obstacle>* out, std
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
 
-int main(int argc, char** argv) {
-  using namespace omni_gait_sim;
-  ros::init(argc, argv, "sim_node");
-  ros::NodeHandle nh, pnh("~");
+SimNode::SimNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh, std::unique_ptr<Simulator> sim,
+                 ros::CallbackQueue* queue)
+    : impl_(new Impl(nh, pnh, std::move(sim), queue)) {}
+SimNode::~SimNode() = default;
+void SimNode::run() { impl_->run(); }
+void SimNode::requestStop() { impl_->requestStop(); }
+
+std::unique_ptr<Simulator> createSimulator(const ros::NodeHandle& nh, const ros::NodeHandle& pnh,
+                                           std::string* error) {
   std::string urdf;
   if (!nh.getParam("robot_description", urdf) || urdf.empty()) {
-    ROS_FATAL("sim_node: no robot_description parameter (%s): load the URDF first, e.g. roslaunch omni_gait sim.launch",
-              nh.resolveName("robot_description").c_str());
-    return 1;
+    *error = "no robot_description parameter (" + nh.resolveName("robot_description") +
+             "): load the URDF first, e.g. roslaunch omni_gait sim.launch";
+    return nullptr;
   }
   // Without ~sim_config or ~servo_config, the package's own (installed or the workspace's).
-  std::string sim_path, servo_path, error;
+  std::string sim_path, servo_path;
   const bool have_sim = pnh.getParam("sim_config", sim_path), have_servo = pnh.getParam("servo_config", servo_path);
   if (!have_sim || !have_servo) {
-    const std::string share = omni_gait::packageShareDir(&error);
+    std::string share_error;
+    const std::string share = omni_gait::packageShareDir(&share_error);
     if (share.empty()) {
-      ROS_FATAL("sim_node: no ~sim_config or ~servo_config, and %s", error.c_str());
-      return 1;
+      *error = "no ~sim_config or ~servo_config, and " + share_error;
+      return nullptr;
     }
     if (!have_sim) sim_path = share + "/config/sim.yaml";
     if (!have_servo) servo_path = share + "/config/servo.yaml";
   }
   SimConfig sim;
   ServoConfig servo;
-  if (!loadSimConfig(sim_path, &sim, &error) || !loadServoConfig(servo_path, &servo, &error)) {
-    ROS_FATAL("sim_node: %s", error.c_str());
-    return 1;
-  }
+  if (!loadSimConfig(sim_path, &sim, error) || !loadServoConfig(servo_path, &servo, error)) return nullptr;
   // Private parameters override the files' scalars: ~physics_dt, ~iterations, ~mu, ...
   for (const std::string& k : simScalarKeys()) {
     double v;
@@ -493,56 +485,54 @@ int main(int argc, char** argv) {
   pnh.param<std::string>("solver", sim.solver, sim.solver);
   pnh.param<std::string>("servo_preset", servo.preset, servo.preset);
   XmlRpc::XmlRpcValue obstacles;
-  if (pnh.getParam("obstacles", obstacles) && !readObstacles(obstacles, &sim.obstacles, &error)) {
-    ROS_FATAL("sim_node: %s", error.c_str());
-    return 1;
-  }
+  if (pnh.getParam("obstacles", obstacles) && !readObstacles(obstacles, &sim.obstacles, error)) return nullptr;
   // The robot layer's reading of the robot: roles and the start pose.
   std::string robot_path, gait_path;
   pnh.param<std::string>("robot_config", robot_path, "");
   pnh.param<std::string>("gait_config", gait_path, "");
   omni_gait::robot::RobotConfig rc;
-  if (!robot_path.empty() && !omni_gait::robot::loadRobotConfig(robot_path, &rc, &error)) {
-    ROS_FATAL("sim_node: ~robot_config: %s", error.c_str());
-    return 1;
+  if (!robot_path.empty() && !omni_gait::robot::loadRobotConfig(robot_path, &rc, error)) {
+    *error = "~robot_config: " + *error;
+    return nullptr;
   }
   omni_gait::GaitConfig gait;
   omni_gait::ArmConfig arms;
-  if (!gait_path.empty() && !omni_gait::loadConfigYaml(gait_path, &gait, &arms, &error)) {
-    ROS_FATAL("sim_node: ~gait_config: %s", error.c_str());
-    return 1;
+  if (!gait_path.empty() && !omni_gait::loadConfigYaml(gait_path, &gait, &arms, error)) {
+    *error = "~gait_config: " + *error;
+    return nullptr;
   }
   omni_gait::robot::RobotModel robot;
   JointRoles roles;
-  if (omni_gait::robot::parseRobot(urdf, rc, &robot, &error, nullptr)) {
+  if (omni_gait::robot::parseRobot(urdf, rc, &robot, error, nullptr)) {
     roles = jointRoles(robot);
     try {
       sim.start_positions = startPose(robot, gait, arms, sim.start_positions);
     } catch (const std::invalid_argument& e) {
-      ROS_FATAL("sim_node: the halt pose of %s: %s", gait_path.empty() ? "Table I" : gait_path.c_str(), e.what());
-      return 1;
+      *error = "the halt pose of " + (gait_path.empty() ? std::string("Table I") : gait_path) + ": " + e.what();
+      return nullptr;
     }
   } else if (!robot_path.empty() || !gait_path.empty()) {
-    ROS_FATAL("sim_node: the robot layer cannot read robot_description with %s: %s",
-              robot_path.empty() ? "the default joint names" : robot_path.c_str(), error.c_str());
-    return 1;
+    *error = "the robot layer cannot read robot_description with " +
+             (robot_path.empty() ? std::string("the default joint names") : robot_path) + ": " + *error;
+    return nullptr;
   } else {
     PhysicsModel bodies;  // not even a robot the simulator takes: that one line, not a warning first
     std::string sim_error;
     if (!PhysicsModel::fromUrdf(urdf, &bodies, &sim_error)) {
-      ROS_FATAL("sim_node: invalid robot_description or configuration: %s", sim_error.c_str());
-      return 1;
+      *error = "invalid robot_description or configuration: " + sim_error;
+      return nullptr;
     }
     ROS_WARN("sim_node: not a humanoid of the gait (%s): no servo roles or preset, no leg self-collision, joints "
-             "start at 0 but for start_positions (give ~robot_config for other joint names)", error.c_str());
+             "start at 0 but for start_positions (give ~robot_config for other joint names)", error->c_str());
+    error->clear();
   }
-  std::unique_ptr<Simulator> s = Simulator::create(urdf, roles, sim, servo, &error);
+  std::unique_ptr<Simulator> s = Simulator::create(urdf, roles, sim, servo, error);
   if (!s) {
-    ROS_FATAL("sim_node: invalid robot_description or configuration: %s", error.c_str());
-    return 1;
+    *error = "invalid robot_description or configuration: " + *error;
+    return nullptr;
   }
   for (const std::string& n : s->model().notes) ROS_WARN("sim_node: %s", n.c_str());  // mesh-only collisions
-  SimNode node(nh, pnh, std::move(s));
-  node.run();
-  return 0;
+  return s;
 }
+
+}  // namespace omni_gait_sim

@@ -250,15 +250,25 @@ class NodeDeath(Case):
         _, line, wall = self.one_line([sys.executable, RUNNER, path, '--quiet', '--no-check',
                                        '--report', os.path.join(self.tmp, 'r.json')],
                                       None, ['stall_torque'], status=1, timeout=90.0)
-        self.assertIn('sim_node died', line)
+        self.assertIn('sim_node died (nodelet of omni_gait_manager, exit status 1)', line)
         self.assertNotIn('time', line.replace('at start-up', ''))   # no "time-out", no "timeout exceeded"
         self.assertLess(wall, 30.0)
         self.assertFalse(os.path.exists(os.path.join(self.tmp, 'r.json')))
 
+    def test_fatal_at_start_up_separate(self):
+        # The same with the two executables: the sim_node process dies with that line.
+        path = write(os.path.join(self.tmp, 's.yaml'), dict(SCENARIO, servo={'stall_torque': 1e9}))
+        _, line, _ = self.one_line([sys.executable, RUNNER, path, '--quiet', '--no-check', '--nodes', 'separate',
+                                    '--report', os.path.join(self.tmp, 'r.json')],
+                                   None, ['stall_torque'], status=1, timeout=90.0)
+        self.assertIn('sim_node died (exit status 1): sim_node: ', line)
+
     def test_gait_node_killed_mid_run(self):
         path = write(os.path.join(self.tmp, 'long.yaml'), {'duration': 300.0,
                                                            'commands': [{'at': 0.0, 'walk_in_place': True}]})
-        p = subprocess.Popen([sys.executable, RUNNER, path, '--report', os.path.join(self.tmp, 'r.json')],
+        # The two executables (--nodes separate): gait_node is a process of its own to kill.
+        p = subprocess.Popen([sys.executable, RUNNER, path, '--nodes', 'separate', '--report',
+                              os.path.join(self.tmp, 'r.json')],
                              stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True, env=env(),
                              start_new_session=True)
         try:

@@ -233,9 +233,10 @@ class Determinism(unittest.TestCase):
         bag = os.path.join(tmp, 'run0.bag')
         for i in range(2):  # at the same time: different masters, the same result
             reports.append(os.path.join(tmp, 'run%d.json' % i))
-            # Recording the run changes nothing in it, nor do the nodes on one CPU (the first run's
-            # --cpu auto) against the scheduler's choice (--cpu off).
-            extra = ['--bag', bag] if i == 0 else ['--cpu', 'off']
+            # Recording the run changes nothing in it, nor do the nodes as nodelets in one process
+            # on one CPU (the first run: the defaults, --nodes nodelets --cpu auto) against the two
+            # executables where the scheduler puts them (--nodes separate --cpu off).
+            extra = ['--bag', bag] if i == 0 else ['--nodes', 'separate', '--cpu', 'off']
             procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'] + extra,
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                           universal_newlines=True, env=env))

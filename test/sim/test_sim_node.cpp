@@ -23,6 +23,10 @@
 
 namespace {
 
+/// The node name of sim_node's log lines on /rosout (~log_name): /sim_node, or the nodelet
+/// manager's name when it runs as a nodelet (sim_gait_nodelets.test).
+std::string g_log_name = "/sim_node";
+
 bool waitFor(const std::function<bool()>& cond, double seconds) {
   const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
   while (ros::ok() && ros::WallTime::now() < end) {
@@ -64,7 +68,7 @@ struct Listener {
       ++odom_msgs;
     });
     s6 = nh.subscribe<rosgraph_msgs::Log>("/rosout", 1000, [this](const rosgraph_msgs::Log::ConstPtr& m) {
-      if (m->name == "/sim_node") log.push_back(*m);
+      if (m->name == g_log_name) log.push_back(*m);
     });
   }
   int logCount(const std::string& needle) const {
@@ -312,6 +316,7 @@ TEST(GaitLockStep, GaitNodeAnswersEveryTick) {
 int main(int argc, char** argv) {
   testing::InitGoogleTest(&argc, argv);
   ros::init(argc, argv, "test_sim_node");
+  ros::param::get("~log_name", g_log_name);
   ros::NodeHandle nh;
   return RUN_ALL_TESTS();
 }
