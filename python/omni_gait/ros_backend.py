@@ -123,14 +123,17 @@ def claim_cpu(choice, rsp=False, lock_dir=None):
     control period is a chain of wake-ups (sim_node -> gait_node's network thread -> its control
     thread -> its publisher thread -> sim_node's network thread -> sim_node); a wake-up across the
     two vCPUs costs about 25 us there, on one CPU 2-5 us (bench_wakeup), and forward.yaml's
-    periods take 0.14 ms less with both nodes on one CPU (14.5-14.9x real time against 11.8-12.2x).
+    periods take 0.14 ms less with both nodes on one CPU (14.6-15.3x real time against 11.2-12.5x;
+    as nodelets in one process 17.9-18.4x against 14.2-15.4x).
     The physics, the ticks and the messages are the same, and so is the report.
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
-    every CPU is claimed, and none with `rsp` (robot_state_publisher in the run: it wakes with every
-    joint_states message, on sim_node's CPU, and lock-step got slower pinned: demo_tour 8.9x against
-    10.7x). A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
+    every CPU is claimed, and none with `rsp` (robot_state_publisher beside the two nodes as separate
+    processes: it wakes with every joint_states message, on sim_node's CPU, and lock-step got slower
+    pinned: demo_tour 8.9x against 10.7x; with the nodes as nodelets in one process pinning stays
+    faster with it, 13.1-13.4x against 11.6-12.7x, so run() passes rsp only with --nodes separate).
+    A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
     files are (default: the temporary directory; a test uses its own)."""
     if choice == 'off':
         return None, None
@@ -585,7 +588,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp)
+            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp and args.nodes == 'separate')
             lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes == 'nodelets')
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],

@@ -60,10 +60,10 @@ def main(argv):
     ap.add_argument('--rsp', action='store_true', help='also start robot_state_publisher')
     ap.add_argument('--cpu', default=os.environ.get('OMNI_GAIT_CPU', 'auto'),
                     help='ROS backend: run sim_node and gait_node on this one CPU (a number), or auto (the first '
-                    'CPU no other run claims, when there are at least two, and not with --rsp) or off; default '
-                    '$OMNI_GAIT_CPU, else auto. Lock-step is faster with both on one CPU (thread wake-ups stay '
-                    'local; not with robot_state_publisher, which then wakes on that CPU too); the report is '
-                    'the same')
+                    'CPU no other run claims, when there are at least two, and not with --rsp --nodes separate) '
+                    'or off; default $OMNI_GAIT_CPU, else auto. Lock-step is faster with both on one CPU (thread '
+                    'wake-ups stay local; not for two processes with robot_state_publisher, which then wakes on '
+                    'that CPU too); the report is the same')
     ap.add_argument('--nodes', choices=('nodelets', 'separate'), default='nodelets',
                     help='ROS backend: sim_node and gait_node as nodelets in one process (nodelets, the default: '
                     'omni_gait/SimNodelet and omni_gait/GaitNodelet in nodelet_host, their messages to each '

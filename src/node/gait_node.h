@@ -3,7 +3,8 @@
 // Threads: the control thread runs the tick at ~rate on ROS time (wall clock, or /clock under
 // use_sim_time, reacting to each /clock message at once so a lock-stepping simulator is answered
 // without delay); the publisher thread publishes what each tick computed (joint_targets, ~state,
-// ~odom); one spinner thread serves cmd_vel, joint_states and ~walk_in_place; the
+// ~odom); one spinner thread serves cmd_vel, joint_states and ~walk_in_place (run(); as the
+// nodelet omni_gait/GaitNodelet, src/nodelets/, start() and the manager's threads); the
 // parameter thread polls the private namespace at 5 Hz with one getParam, validates, and hands
 // accepted sets to the tick, and watches the node's surroundings (joint_targets without a
 // subscriber, /clock or joint_states gone silent), saying once what changed.

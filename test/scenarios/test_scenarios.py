@@ -528,7 +528,7 @@ class Malformed(unittest.TestCase):
 
     def test_cpu_auto_claims_a_free_cpu_per_run(self):
         """--cpu auto: concurrent runs get different CPUs (each holds a lock on its CPU for the run),
-        none when all are claimed or with --rsp, and a CPU is free again when its run ends."""
+        none when all are claimed or with --rsp beside separate nodes (rsp=True), and a CPU is free again when its run ends."""
         from omni_gait import ros_backend
         import shutil
         cpus = sorted(os.sched_getaffinity(0))
@@ -536,7 +536,7 @@ class Malformed(unittest.TestCase):
         if len(cpus) < 2 or shutil.which('taskset') is None:
             self.assertEqual(ros_backend.claim_cpu('auto', lock_dir=locks), (None, None))
             self.skipTest('one CPU or no taskset: auto never pins')
-        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # with --rsp
+        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # --rsp --nodes separate
         claims = [ros_backend.claim_cpu('auto', lock_dir=locks) for _ in cpus]
         try:
             self.assertEqual(sorted(c for c, _ in claims), cpus)
