@@ -20,7 +20,9 @@
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(find omni_gait)/urdf/omni_gait.urdf"/>
 
-  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log">
+  <!-- sim_node and gait_node as nodelets in one process (launch/nodelets.launch): lock-step runs
+       faster when their messages to each other skip the network. -->
+  <group ns="sim_node">
     <param name="lockstep" value="true"/>
     <param name="real_time_factor" value="0.0"/>
     <param name="lockstep_timeout" value="30.0"/>
@@ -28,12 +30,13 @@
     <param name="control_period" value="0.01"/>
     <param name="hold_at_start" value="true"/>
     <param name="gait_config" value="$(arg config)"/>   <!-- starts in its halt pose, as run_scenario's runs -->
-  </node>
-
-  <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log">
+  </group>
+  <group ns="gait_node">
     <rosparam command="load" file="$(arg config)"/>
     <param name="cmd_timeout" value="3600.0"/>   <!-- the runner sends each command once -->
-  </node>
+  </group>
+  <node pkg="omni_gait" type="nodelet_host" name="omni_gait_manager" required="true" output="log"
+        args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet"/>
 
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
     <param name="publish_frequency" value="100"/>

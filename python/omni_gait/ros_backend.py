@@ -319,8 +319,6 @@ class Runner(Recorder):
     """The lock-step run through ROS: publishes the commands at sim_node's holds, records gait_node's targets, calls the
     pushes, and records the ground truth, gait states and joints of every tick (the Recorder)."""
 
-    gait_process = '/gait_node'   # the process of gait_node's /clock subscription (run())
-
     # ---- ROS setup
     def wait_service(self, srv, end, alive):
         """Until the master knows service `srv` (NodeDied as soon as `alive()` is false)."""
@@ -381,19 +379,20 @@ class Runner(Recorder):
                 raise NodeDied()
             if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
                     self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.clock_subscribed(self.gait_process)):
+                    self.tgt_sub.get_num_connections() >= 1 and self.gait_follows_clock()):
                 break
             time.sleep(0.01)
         else:
             raise RuntimeError('the nodes did not connect within %.0f s' % timeout)
 
-    def clock_subscribed(self, node):
+    def gait_follows_clock(self):
+        """Whether the process that serves /gait_node/walk_in_place subscribes to /clock: the
+        executable gait_node, or the nodelet manager that runs it (the master knows processes, not
+        nodelets; gait_node advertises the service after its /clock subscription)."""
         import rosgraph
-        _, subs, _ = rosgraph.Master('/scenario_runner').getSystemState()
-        for topic, nodes in subs:
-            if topic == '/clock' and node in nodes:
-                return True
-        return False
+        _, subs, srvs = rosgraph.Master('/scenario_runner').getSystemState()
+        gait = [n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes]
+        return any(topic == '/clock' and any(n in nodes for n in gait) for topic, nodes in subs)
 
     def start(self):
         """Applies what is due before the first gait tick, then lets the simulator run (sim_node
@@ -607,9 +606,6 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
                 time.sleep(0.05)
         t0 = time.time()
         r = Runner(s, fall[0], fall[1], args.quiet, robot.leg_joints())
-        # The process whose /clock subscription is gait_node's: the manager's with nodelets (the
-        # master knows processes, not nodelets).
-        r.gait_process = '/' + MANAGER if args.nodes == 'nodelets' and not args.attach else '/gait_node'
         alive = (lambda: launch.poll() is None) if launch is not None else (lambda: True)
         r.connect(timeout=60.0, alive=alive)
         if args.bag:
