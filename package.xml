@@ -25,7 +25,10 @@
   <depend>yaml-cpp</depend>
   <depend>liburdfdom-dev</depend>
   <depend>libode-dev</depend>
-  <depend>nodelet</depend>  <!-- src/nodelets: sim_node and gait_node as nodelets (Debian's libnodeletlib-dev) -->
+  <!-- src/nodelets: sim_node and gait_node as nodelets (Debian's libnodeletlib-dev); no header of
+       the package includes nodelet's, so not a build_export dependency -->
+  <build_depend>nodelet</build_depend>
+  <exec_depend>nodelet</exec_depend>
   <depend>assimp</depend>  <!-- Debian's libassimp-dev: the simulator's mesh-only collisions (mesh_bounds.h) -->
 
   <build_depend>message_generation</build_depend>
