@@ -343,6 +343,13 @@ class Runner(Recorder):
         from sensor_msgs.msg import JointState
         from std_msgs.msg import Bool
         self.rospy, self.Twist, self.JointState = rospy, Twist, JointState
+        # No simulated time for the runner: it goes by the messages' stamps and wall time, and under
+        # use_sim_time rospy would subscribe to /clock, one more TCP message per control period for
+        # the nodes to send. rospy has no option for it; its simtime module asks _is_use_simtime()
+        # (Debian's rospy 1.15), which is answered no for this process.
+        import rospy.impl.simtime as simtime
+        if hasattr(simtime, '_is_use_simtime'):
+            simtime._is_use_simtime = lambda: False
         rospy.init_node('scenario_runner', anonymous=True, disable_signals=True)
         quiet_rospy_stderr()
         with warnings.catch_warnings():
