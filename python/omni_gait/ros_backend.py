@@ -41,6 +41,8 @@ class NodeDied(Exception):
     """roslaunch exited: a required node (sim_node, gait_node) died; node_failure() says which."""
 
 
+# The process of `--nodes nodelets` (nodelet_host): sim_node and gait_node run in it as nodelets.
+MANAGER = 'omni_gait_manager'
 ANSI = re.compile(r'\x1b\[[0-9;]*[A-Za-z]|\x1b\][^\x07]*\x07')
 
 
@@ -56,10 +58,17 @@ def node_failure(log):
     codes = re.findall(r'process has died \[pid \d+, exit code (-?\d+)', text)
     fatal = [m.strip() for m in re.findall(r'\[FATAL\] \[[^\]]*\]: (.*)', text)]
     node = died[0] if died else None
-    what = '%s died' % node if node else 'roslaunch exited'
+    host = None
+    if node == MANAGER:   # --nodes nodelets: the nodelet whose FATAL line it is
+        host = node
+        node = next((n for n in ('sim_node', 'gait_node') for f in fatal if f.startswith(n + ':')), None)
+    what = '%s died' % node if node else ('%s died' % host if host else 'roslaunch exited')
+    how = ['nodelet of %s' % host] if host and node else []
     if codes:
         c = int(codes[0])
-        what += ' (%s)' % ('killed by signal %d' % -c if c < 0 else 'exit status %d' % c)
+        how.append('killed by signal %d' % -c if c < 0 else 'exit status %d' % c)
+    if how:
+        what += ' (%s)' % ', '.join(how)
     if fatal:
         mine = [f for f in fatal if node and f.startswith(node + ':')]
         return '%s: %s' % (what, (mine or fatal)[0])
@@ -114,14 +123,17 @@ def claim_cpu(choice, rsp=False, lock_dir=None):
     control period is a chain of wake-ups (sim_node -> gait_node's network thread -> its control
     thread -> its publisher thread -> sim_node's network thread -> sim_node); a wake-up across the
     two vCPUs costs about 25 us there, on one CPU 2-5 us (bench_wakeup), and forward.yaml's
-    periods take 0.14 ms less with both nodes on one CPU (14.5-14.9x real time against 11.8-12.2x).
+    periods take 0.14 ms less with both nodes on one CPU (14.6-15.3x real time against 11.2-12.5x;
+    as nodelets in one process 17.9-18.4x against 14.2-15.4x).
     The physics, the ticks and the messages are the same, and so is the report.
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
-    every CPU is claimed, and none with `rsp` (robot_state_publisher in the run: it wakes with every
-    joint_states message, on sim_node's CPU, and lock-step got slower pinned: demo_tour 8.9x against
-    10.7x). A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
+    every CPU is claimed, and none with `rsp` (robot_state_publisher beside the two nodes as separate
+    processes: it wakes with every joint_states message, on sim_node's CPU, and lock-step got slower
+    pinned: demo_tour 8.9x against 10.7x; with the nodes as nodelets in one process pinning stays
+    faster with it, 13.1-13.4x against 11.6-12.7x, so run() passes rsp only with --nodes separate).
+    A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
     files are (default: the temporary directory; a test uses its own)."""
     if choice == 'off':
         return None, None
@@ -147,7 +159,7 @@ def claim_cpu(choice, rsp=False, lock_dir=None):
     return None, None
 
 
-def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None):
+def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets=False):
     robot = as_robot(robot, pkg)
     servo_path, gait_path, sim_config = write_merged_configs(tmp, pkg, scenario, gait_config, robot)
 
@@ -168,19 +180,33 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None):
     prefix = ' launch-prefix="taskset -c %d"' % cpu if cpu is not None else ''
     rsp_xml = ('  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">\n'
                '    <param name="publish_frequency" value="100"/>\n  </node>\n') if rsp else ''
-    xml = """<launch>
-  <param name="use_sim_time" value="true"/>
-  <param name="robot_description" textfile="%(urdf)s"/>
-  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
+    desc = '<rosparam command="load" file="%s"/>' % robot.description if robot.description else ''
+    if nodelets:
+        # Both as nodelets in one process, nodelet_host, which loads them itself (no loader
+        # processes: each would be one more /clock subscriber); their parameters under /sim_node/
+        # and /gait_node/ as the executables read them.
+        nodes = """  <rosparam ns="sim_node" command="load" file="%(sim)s"/>
+  <group ns="gait_node">
+    %(desc)s<rosparam command="load" file="%(gait)s"/>
+  </group>
+  <node pkg="omni_gait" type="nodelet_host" name="%(manager)s" required="true" output="log"%(prefix)s
+        args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet"/>
+"""
+    else:
+        nodes = """  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
     <rosparam command="load" file="%(sim)s"/>
   </node>
   <node pkg="omni_gait" type="gait_node" name="gait_node" required="true" output="log"%(prefix)s>
-%(desc)s    <rosparam command="load" file="%(gait)s"/>
+    %(desc)s<rosparam command="load" file="%(gait)s"/>
   </node>
-%(rsp)s</launch>
-""" % {'urdf': robot.urdf, 'sim': sim_path, 'gait': gait_path, 'rsp': rsp_xml,
-       'desc': '    <rosparam command="load" file="%s"/>\n' % robot.description if robot.description else '',
-       'prefix': prefix}
+"""
+    nodes = nodes % {'sim': sim_path, 'gait': gait_path, 'desc': desc + '\n    ' if desc else '',
+                     'prefix': prefix, 'manager': MANAGER}
+    xml = """<launch>
+  <param name="use_sim_time" value="true"/>
+  <param name="robot_description" textfile="%(urdf)s"/>
+%(nodes)s%(rsp)s</launch>
+""" % {'urdf': robot.urdf, 'nodes': nodes, 'rsp': rsp_xml}
     path = os.path.join(tmp, 'scenario.launch')
     with open(path, 'w') as f:
         f.write(xml)
@@ -317,6 +343,13 @@ class Runner(Recorder):
         from sensor_msgs.msg import JointState
         from std_msgs.msg import Bool
         self.rospy, self.Twist, self.JointState = rospy, Twist, JointState
+        # No simulated time for the runner: it goes by the messages' stamps and wall time, and under
+        # use_sim_time rospy would subscribe to /clock, one more TCP message per control period for
+        # the nodes to send. rospy has no option for it; its simtime module asks _is_use_simtime()
+        # (Debian's rospy 1.15), which is answered no for this process.
+        import rospy.impl.simtime as simtime
+        if hasattr(simtime, '_is_use_simtime'):
+            simtime._is_use_simtime = lambda: False
         rospy.init_node('scenario_runner', anonymous=True, disable_signals=True)
         quiet_rospy_stderr()
         with warnings.catch_warnings():
@@ -353,19 +386,20 @@ class Runner(Recorder):
                 raise NodeDied()
             if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
                     self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.clock_subscribed('/gait_node')):
+                    self.tgt_sub.get_num_connections() >= 1 and self.gait_follows_clock()):
                 break
             time.sleep(0.01)
         else:
             raise RuntimeError('the nodes did not connect within %.0f s' % timeout)
 
-    def clock_subscribed(self, node):
+    def gait_follows_clock(self):
+        """Whether the process that serves /gait_node/walk_in_place subscribes to /clock: the
+        executable gait_node, or the nodelet manager that runs it (the master knows processes, not
+        nodelets; gait_node advertises the service after its /clock subscription)."""
         import rosgraph
-        _, subs, _ = rosgraph.Master('/scenario_runner').getSystemState()
-        for topic, nodes in subs:
-            if topic == '/clock' and node in nodes:
-                return True
-        return False
+        _, subs, srvs = rosgraph.Master('/scenario_runner').getSystemState()
+        gait = [n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes]
+        return any(topic == '/clock' and any(n in nodes for n in gait) for topic, nodes in subs)
 
     def start(self):
         """Applies what is due before the first gait tick, then lets the simulator run (sim_node
@@ -560,8 +594,8 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp)
-            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu)
+            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp and args.nodes == 'separate')
+            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes == 'nodelets')
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],
                                           stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)

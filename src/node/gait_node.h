@@ -3,7 +3,8 @@
 // Threads: the control thread runs the tick at ~rate on ROS time (wall clock, or /clock under
 // use_sim_time, reacting to each /clock message at once so a lock-stepping simulator is answered
 // without delay); the publisher thread publishes what each tick computed (joint_targets, ~state,
-// ~odom); one spinner thread serves cmd_vel, joint_states and ~walk_in_place; the
+// ~odom); one spinner thread serves cmd_vel, joint_states and ~walk_in_place (run(); as the
+// nodelet omni_gait/GaitNodelet, src/nodelets/, start() and the manager's threads); the
 // parameter thread polls the private namespace at 5 Hz with one getParam, validates, and hands
 // accepted sets to the tick, and watches the node's surroundings (joint_targets without a
 // subscriber, /clock or joint_states gone silent), saying once what changed.
@@ -72,8 +73,14 @@ class GaitNode {
   /// Reads robot_description and the private parameters, builds the engine and the ROS
   /// interfaces. false with one line in `*error` on bad input (not real-time safe).
   bool init(std::string* error);
-  /// Runs until ROS shuts down.
+  /// Runs until ROS shuts down: start(), one spinner thread for the callbacks of the global
+  /// queue (cmd_vel, joint_states, ~walk_in_place), stop() (the executable gait_node).
   void run();
+  /// Starts the control, publisher and parameter threads and returns; the callbacks of nh's and
+  /// pnh's queue are served by the caller (the nodelet: its manager's threads).
+  void start();
+  /// Ends and joins the threads that start() began (also when ROS shuts down first); idempotent.
+  void stop();
 
  private:
   /// The live settings as the tick uses them.

@@ -233,9 +233,10 @@ class Determinism(unittest.TestCase):
         bag = os.path.join(tmp, 'run0.bag')
         for i in range(2):  # at the same time: different masters, the same result
             reports.append(os.path.join(tmp, 'run%d.json' % i))
-            # Recording the run changes nothing in it, nor do the nodes on one CPU (the first run's
-            # --cpu auto) against the scheduler's choice (--cpu off).
-            extra = ['--bag', bag] if i == 0 else ['--cpu', 'off']
+            # Recording the run changes nothing in it, nor do the nodes as nodelets in one process
+            # on one CPU (the first run: the defaults, --nodes nodelets --cpu auto) against the two
+            # executables where the scheduler puts them (--nodes separate --cpu off).
+            extra = ['--bag', bag] if i == 0 else ['--nodes', 'separate', '--cpu', 'off']
             procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'] + extra,
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
                                           universal_newlines=True, env=env))
@@ -527,7 +528,7 @@ class Malformed(unittest.TestCase):
 
     def test_cpu_auto_claims_a_free_cpu_per_run(self):
         """--cpu auto: concurrent runs get different CPUs (each holds a lock on its CPU for the run),
-        none when all are claimed or with --rsp, and a CPU is free again when its run ends."""
+        none when all are claimed or with --rsp beside separate nodes (rsp=True), and a CPU is free again when its run ends."""
         from omni_gait import ros_backend
         import shutil
         cpus = sorted(os.sched_getaffinity(0))
@@ -535,7 +536,7 @@ class Malformed(unittest.TestCase):
         if len(cpus) < 2 or shutil.which('taskset') is None:
             self.assertEqual(ros_backend.claim_cpu('auto', lock_dir=locks), (None, None))
             self.skipTest('one CPU or no taskset: auto never pins')
-        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # with --rsp
+        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # --rsp --nodes separate
         claims = [ros_backend.claim_cpu('auto', lock_dir=locks) for _ in cpus]
         try:
             self.assertEqual(sorted(c for c, _ in claims), cpus)
