@@ -1,14 +1,18 @@
 #!/usr/bin/python3
 """A push, open loop against the balance feedback, like the paper's Fig. 5 for the trunk: the fused
 pitch of the trunk around a forward push, with the feedback's learned limit-cycle reference, and the
-sagittal corrections the feedback made.
+sagittal corrections the feedback made (hip, ankle, support foot, arms, step length, and the step
+timing when it acts).
 
   scripts/plot_feedback_push.py OPEN.csv FEEDBACK.csv OUT.png [--push T] [--t0 S] [--t1 S] [--title TEXT]
 
 OPEN.csv and FEEDBACK.csv are walk_probe --trace files of the same run without and with --feedback
-(columns t, fused_pitch, ref_pitch, fb_leg_pitch, fb_foot_pitch, fb_step_sagittal), e.g.
-  walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,16 --push 12,base_link,2.6,0,0,0.05 --trace OPEN.csv
-  walk_probe ... --feedback config/feedback_sagittal.yaml --trace FEEDBACK.csv
+(columns t, fused_pitch, ref_pitch, fb_leg_pitch, fb_foot_pitch, fb_support_foot_pitch, fb_arm_pitch,
+fb_step_sagittal, fb_phase_rate), e.g.
+  walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,17 --push 12,base_link,2.6,0,0,0.05 --trace OPEN.csv
+  walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,17 --push 12,base_link,2.6,0,0,0.05 \
+      --feedback config/feedback_sagittal.yaml --trace FEEDBACK.csv
+(doc/feedback_push.png: these two, then this script with OPEN.csv FEEDBACK.csv doc/feedback_push.png).
 Needs Debian's python3-matplotlib (/usr/bin/python3).
 """
 import argparse
@@ -23,8 +27,13 @@ def read(path):
     rows = list(csv.DictReader(open(path)))
     if not rows:
         raise SystemExit("plot_feedback_push: empty trace " + path)
-    return {k: [float(r[k]) for r in rows] for k in ("t", "fused_pitch", "ref_pitch", "fb_leg_pitch",
-                                                     "fb_foot_pitch", "fb_step_sagittal")}
+    keys = ("t", "fused_pitch", "ref_pitch", "fb_leg_pitch", "fb_foot_pitch", "fb_support_foot_pitch",
+            "fb_arm_pitch", "fb_step_sagittal", "fb_phase_rate")
+    missing = [k for k in keys if k not in rows[0]]
+    if missing:
+        raise SystemExit("plot_feedback_push: %s has no column %s (a walk_probe --trace of an older build?)"
+                         % (path, ", ".join(missing)))
+    return {k: [float(r[k]) for r in rows] for k in keys}
 
 
 def window(d, t0, t1):
@@ -44,7 +53,7 @@ def main():
     a = ap.parse_args()
     o = window(read(a.open), a.t0, a.t1)
     f = window(read(a.feedback), a.t0, a.t1)
-    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6), sharex=True, gridspec_kw={"height_ratios": [3, 2]})
+    fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(9, 6.5), sharex=True, gridspec_kw={"height_ratios": [3, 2.2]})
     ax1.plot(o["t"], o["fused_pitch"], color="tab:red", label="fused pitch, open loop (falls)")
     ax1.plot(f["t"], f["fused_pitch"], color="tab:blue", label="fused pitch, with feedback_sagittal.yaml")
     ax1.plot(f["t"], f["ref_pitch"], color="tab:blue", linestyle="--", linewidth=1,
@@ -53,7 +62,12 @@ def main():
     ax1.set_ylim(-0.4, 0.6)
     ax2.plot(f["t"], f["fb_leg_pitch"], label="hip: leg pitch offset")
     ax2.plot(f["t"], f["fb_foot_pitch"], label="ankle: foot pitch offset")
+    ax2.plot(f["t"], f["fb_support_foot_pitch"], label="support foot: pitch offset (times s(t))")
+    ax2.plot(f["t"], f["fb_arm_pitch"], label="arms: pitch offset")
     ax2.plot(f["t"], f["fb_step_sagittal"], label="step: sagittal swing offset")
+    if any(v != 0.0 for v in f["fb_phase_rate"]):   # a set without step timing: no line of zeros
+        ax2.plot(f["t"], f["fb_phase_rate"], color="black", linewidth=1,
+                 label="step timing: relative phase rate change [1]")
     ax2.set_ylabel("correction [rad]")
     ax2.set_xlabel("t [s]")
     for ax in (ax1, ax2):

@@ -374,7 +374,9 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     trace->print(
                  "t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee,"
                  "state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment,"
-                 "fused_pitch,fused_roll,ref_pitch,ref_roll,fb_gate,fb_leg_pitch,fb_foot_pitch,fb_step_sagittal\n");
+                 "fused_pitch,fused_roll,ref_pitch,ref_roll,fb_gate,fb_leg_pitch,fb_foot_pitch,fb_step_sagittal,"
+                 "fb_leg_roll,fb_foot_roll,fb_support_foot_pitch,fb_support_foot_roll,fb_arm_pitch,fb_arm_roll,"
+                 "fb_step_lateral,fb_phase_rate\n");
   ErrorStats err_all[2][6], err_walk[2][6];
   std::vector<SegmentResult> results;
   double t = 0, max_tilt = 0, fall_time = -1, halted_since = 0;
@@ -525,14 +527,17 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
         trace->print(
                      "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,"
                      "%d,%.4f,%.5f,%.5f,%.4f,%.4f,%.4f,%d,%.5f,%.5f,%.5f,%.5f,%zu,"
-                     "%.5f,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f\n",
+                     "%.5f,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
                      t, p.x(), p.y(), p.z(), yaw, tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(),
                      out.legs[0].hip_pitch, gaitAngle(0, 2, st.position[leg_idx[0][2]]), out.legs[0].knee,
                      gaitAngle(0, 3, st.position[leg_idx[0][3]]), static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
                      vh.y(), st.base_angular_velocity.z(), in.walk ? 1 : 0, out.legs[0].ankle_pitch,
                      gaitAngle(0, 4, st.position[leg_idx[0][4]]), out.legs[0].hip_roll, gaitAngle(0, 1, st.position[leg_idx[0][1]]), k,
                      fused.pitch, fused.roll, fb_ref_pitch, fb_ref_roll, fb.gate, fb.correction.leg_pitch,
-                     fb.correction.foot_pitch, fb.correction.step_sagittal);
+                     fb.correction.foot_pitch, fb.correction.step_sagittal, fb.correction.leg_roll,
+                     fb.correction.foot_roll, fb.correction.support_foot_pitch, fb.correction.support_foot_roll,
+                     fb.correction.arm_pitch, fb.correction.arm_roll, fb.correction.step_lateral,
+                     fb.correction.phase_rate);
       }
       if (st.fallen) {
         fell = true;

@@ -59,10 +59,15 @@
 // magnitude over all ticks of the run, and over the ticks of walking segments with full blend.
 //
 // --trace columns: t,x,y,z,yaw,tilt,tau,Vx,Vy,Vphi,r_hip_pitch_cmd,r_hip_pitch,r_knee_cmd,r_knee,
-//   state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment
+//   state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment,
+//   fused_pitch,fused_roll,ref_pitch,ref_roll,fb_gate,fb_leg_pitch,fb_foot_pitch,fb_step_sagittal,
+//   fb_leg_roll,fb_foot_roll,fb_support_foot_pitch,fb_support_foot_roll,fb_arm_pitch,fb_arm_roll,
+//   fb_step_lateral,fb_phase_rate
 //   (base_link pose in the world; roll and pitch of the trunk [rad]; vx, vy base_link velocity in
 //   its heading frame [m/s], wz yaw rate [rad/s]; state 0 halted, 1 starting, 2 walking,
-//   3 stopping; walk_in the walk flag given to the engine; segment the index of the --segment).
+//   3 stopping; walk_in the walk flag given to the engine; segment the index of the --segment;
+//   the trunk's fused angles [rad], with --feedback the learned reference [rad], the gate [0, 1]
+//   and every correction of the tick, FeedbackCorrection's members [rad; phase_rate 1], else 0).
 //
 // Exit status: 0 when the robot did not fall, 1 when it fell, 2 on bad options or files.
 #pragma once
