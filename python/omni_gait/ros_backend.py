@@ -113,7 +113,7 @@ def check_cpu(choice):
     return None
 
 
-def claim_cpu(choice, rsp=False, lock_dir=None):
+def claim_cpu(choice, rsp=False, nodes='nodelets', lock_dir=None):
     """The CPU that sim_node and gait_node share for the run (--cpu, checked by check_cpu()), as
     (cpu, lock): `lock` is an open file holding an exclusive flock on /tmp/omni_gait_cpu<N>.lock,
     which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
@@ -129,17 +129,16 @@ def claim_cpu(choice, rsp=False, lock_dir=None):
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when
     the set has at least 2 CPUs (on one CPU there is nothing to gain) and `taskset` exists; none when
-    every CPU is claimed, and none with `rsp` (robot_state_publisher beside the two nodes as separate
-    processes: it wakes with every joint_states message, on sim_node's CPU, and lock-step got slower
-    pinned: demo_tour 8.9x against 10.7x; with the nodes as nodelets in one process pinning stays
-    faster with it, 13.1-13.4x against 11.6-12.7x, so run() passes rsp only with --nodes separate).
-    A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
+    every CPU is claimed, and none with `rsp` when `nodes` is 'separate' (--nodes: robot_state_publisher
+    beside the two nodes as separate processes wakes with every joint_states message, on sim_node's
+    CPU, and lock-step got slower pinned: demo_tour 8.9x against 10.7x; with the nodes as nodelets in
+    one process pinning stays faster with it, 13.1-13.4x against 11.6-12.7x). A number: that CPU, claimed or not (asked for). `lock_dir`: where the lock
     files are (default: the temporary directory; a test uses its own)."""
     if choice == 'off':
         return None, None
     if choice != 'auto':
         return int(choice), None
-    if rsp:
+    if rsp and nodes == 'separate':
         return None, None
     cpus = sorted(os.sched_getaffinity(0))
     if len(cpus) < 2 or shutil.which('taskset') is None:
@@ -594,7 +593,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.setdefault('ROS_HOSTNAME', 'localhost')
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
-            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp and args.nodes == 'separate')
+            cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp, nodes=args.nodes)
             lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes == 'nodelets')
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],

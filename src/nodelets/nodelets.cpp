@@ -2,11 +2,12 @@
 // each other skip the network: omni_gait/SimNodelet (sim_node.h) and omni_gait/GaitNodelet
 // (node/gait_node.h). Same parameters, topics and services as the executables sim_node and
 // gait_node (each nodelet's private namespace is its name, e.g. /sim_node), e.g.
-//   rosrun nodelet nodelet manager __name:=omni_gait_manager
-//   rosrun nodelet nodelet load omni_gait/SimNodelet omni_gait_manager __name:=sim_node
-//   rosrun nodelet nodelet load omni_gait/GaitNodelet omni_gait_manager __name:=gait_node
-// (launch/nodelets.launch). Bad start-up input: one FATAL line, the same as the executable's,
-// and the load fails (the loader exits with an error).
+//   rosrun omni_gait nodelet_host sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet
+// (nodelet_host.cpp; launch/nodelets.launch, run_scenario), or in any nodelet manager with one
+//   rosrun nodelet nodelet load omni_gait/SimNodelet MANAGER __name:=sim_node
+// per nodelet (launch/nodelets.launch says why run here prefers nodelet_host). Bad start-up input:
+// one FATAL line, the same as the executable's, and the load fails (nodelet_host or the loader
+// exits with an error).
 // Differences from the executables: SimNodelet simulates in a thread of its own that serves its
 // own callback queue between control periods (the executable: its main thread and the global
 // queue); GaitNodelet's callbacks (cmd_vel, joint_states, imu, ~walk_in_place) run on the

@@ -244,12 +244,17 @@ class NodeDeath(Case):
     def tearDown(self):
         shutil.rmtree(self.tmp, ignore_errors=True)
 
-    def test_fatal_at_start_up(self):
-        # --no-check lets the value through to sim_node, which refuses it with one FATAL line.
+    def fatal_at_start_up(self, *nodes):
+        """run_scenario [--nodes ...] with a value sim_node refuses: its one error line and the wall time.
+        --no-check lets the value through to sim_node, which refuses it with one FATAL line."""
         path = write(os.path.join(self.tmp, 's.yaml'), dict(SCENARIO, servo={'stall_torque': 1e9}))
-        _, line, wall = self.one_line([sys.executable, RUNNER, path, '--quiet', '--no-check',
-                                       '--report', os.path.join(self.tmp, 'r.json')],
+        _, line, wall = self.one_line([sys.executable, RUNNER, path, '--quiet', '--no-check'] + list(nodes) +
+                                      ['--report', os.path.join(self.tmp, 'r.json')],
                                       None, ['stall_torque'], status=1, timeout=90.0)
+        return line, wall
+
+    def test_fatal_at_start_up(self):
+        line, wall = self.fatal_at_start_up()
         self.assertIn('sim_node died (nodelet of omni_gait_manager, exit status 1)', line)
         self.assertNotIn('time', line.replace('at start-up', ''))   # no "time-out", no "timeout exceeded"
         self.assertLess(wall, 30.0)
@@ -257,10 +262,7 @@ class NodeDeath(Case):
 
     def test_fatal_at_start_up_separate(self):
         # The same with the two executables: the sim_node process dies with that line.
-        path = write(os.path.join(self.tmp, 's.yaml'), dict(SCENARIO, servo={'stall_torque': 1e9}))
-        _, line, _ = self.one_line([sys.executable, RUNNER, path, '--quiet', '--no-check', '--nodes', 'separate',
-                                    '--report', os.path.join(self.tmp, 'r.json')],
-                                   None, ['stall_torque'], status=1, timeout=90.0)
+        line, _ = self.fatal_at_start_up('--nodes', 'separate')
         self.assertIn('sim_node died (exit status 1): sim_node: ', line)
 
     def test_gait_node_killed_mid_run(self):

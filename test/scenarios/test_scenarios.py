@@ -528,7 +528,8 @@ class Malformed(unittest.TestCase):
 
     def test_cpu_auto_claims_a_free_cpu_per_run(self):
         """--cpu auto: concurrent runs get different CPUs (each holds a lock on its CPU for the run),
-        none when all are claimed or with --rsp beside separate nodes (rsp=True), and a CPU is free again when its run ends."""
+        none when all are claimed or with --rsp beside separate nodes (as nodelets it pins with --rsp), and a CPU is
+        free again when its run ends."""
         from omni_gait import ros_backend
         import shutil
         cpus = sorted(os.sched_getaffinity(0))
@@ -536,7 +537,10 @@ class Malformed(unittest.TestCase):
         if len(cpus) < 2 or shutil.which('taskset') is None:
             self.assertEqual(ros_backend.claim_cpu('auto', lock_dir=locks), (None, None))
             self.skipTest('one CPU or no taskset: auto never pins')
-        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, lock_dir=locks), (None, None))   # --rsp --nodes separate
+        self.assertEqual(ros_backend.claim_cpu('auto', rsp=True, nodes='separate', lock_dir=locks), (None, None))
+        with_rsp, lock = ros_backend.claim_cpu('auto', rsp=True, nodes='nodelets', lock_dir=locks)   # pins
+        self.assertEqual(with_rsp, cpus[0])
+        lock.close()
         claims = [ros_backend.claim_cpu('auto', lock_dir=locks) for _ in cpus]
         try:
             self.assertEqual(sorted(c for c, _ in claims), cpus)
