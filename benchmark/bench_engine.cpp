@@ -129,6 +129,38 @@ void BM_TrigFloor(benchmark::State& state) {
 }
 BENCHMARK(BM_TrigFloor);
 
+// The same trigonometry in the order the tick's data flow imposes (issue 14's floor counts it as
+// independent calls): the phase sines (sin tau, the two hip swing terms of eq. (17), the swing
+// cosine of eq. (11)) from the phase, the six leg angles from them, their twelve sines and cosines,
+// then per leg asin and atan of eq. (9) from those and acos of eq. (2) from sin tau; the next
+// phase waits for the last result (as the next tick's output does for this one). No pattern or
+// Leg Interface algebra beyond what links the calls: the latency the tick cannot go below with
+// these functions.
+void BM_TrigFloorChained(benchmark::State& state) {
+  double tau = 0.3;
+  double link = 0.0;
+  for (auto _ : state) {
+    tau = omni_gait::wrapPhase(tau + 0.09 + 1e-30 * link);
+    const double sin_tau = omni_gait::detail::sinPhase(tau);
+    const double hip = 0.02 * (omni_gait::detail::sinPhase(0.7 * tau) - omni_gait::detail::sinPhase(0.7 * tau - 1.0));
+    const double gamma = omni_gait::detail::cosHalfTurn(0.5 * (tau + M_PI));
+    const double x[6] = {0.2 * gamma, hip + 0.05 * gamma, 0.1 * gamma, -0.2 * gamma, hip - 0.05 * gamma, -0.1 * gamma};
+    double s[6], c[6];
+    omni_gait::detail::sinCosN<6>(x, s, c);
+    double out = 0.0;
+    for (int k = 0; k < 2; ++k) {
+      const double* sk = s + 3 * k;
+      const double* ck = c + 3 * k;
+      out += std::asin(ck[2] * sk[0] + sk[2] * sk[1] * ck[0]);
+      out += std::atan(sk[1] * ck[0] / (ck[1] * ck[0]));
+      out += std::acos(0.9 - 0.1 * sin_tau);
+    }
+    link = out;
+    benchmark::DoNotOptimize(link);
+  }
+}
+BENCHMARK(BM_TrigFloorChained);
+
 // Leg Interface alone, with a yaw (worst case).
 void BM_LegInterface(benchmark::State& state) {
   std::mt19937 rng(7);

@@ -21,7 +21,9 @@ namespace detail {
 /// powers of eq. (20) need no pow.
 inline bool isHalfIntegerExponent(double p) {
   const double twice = 2.0 * p;
-  return twice >= 1.0 && twice <= 16.0 && twice == std::floor(twice);
+  // In [1, 16] the int conversion is exact for integers and truncates the rest (no libm floor
+  // call: without SSE4.1, the project's default target, std::floor is one).
+  return twice >= 1.0 && twice <= 16.0 && twice == static_cast<double>(static_cast<int>(twice));
 }
 
 /// r^p [1] for r >= 0 and an exponent with isHalfIntegerExponent(p): r^floor(p) by binary
@@ -116,9 +118,11 @@ struct ControlState {
 /// mean of the phase steps at the old and the new V, exact for the linear slew. `phase_rate`
 /// (beyond the paper, the engine's time scale): (24) times this [1]. Writes the phase advance
 /// [rad] to `*advance`.
-inline ControlState advanceControl(const ControlState& s, const Eigen::Vector3d& bounded,
-                                   const GaitConfig& c, double scale, bool trapezoid,
-                                   double* advance, double phase_rate = 1.0) {
+/// Always inlined: it is on the tick's critical path, and GCC's unit-wide inlining budget left it
+/// out of line in some translation units (bench_engine: 4-7 % of the tick).
+[[gnu::always_inline]] inline ControlState advanceControl(const ControlState& s, const Eigen::Vector3d& bounded,
+                                                          const GaitConfig& c, double scale, bool trapezoid,
+                                                          double* advance, double phase_rate = 1.0) {
   ControlState n;
   n.V = slewVelocity(s.V, bounded, c, scale);
   const double ps = scale * phase_rate;

@@ -320,10 +320,11 @@ class GaitEngine {
 
  private:
   /// The p-norm bound (20) of the last valid command with p = C21, kept until either changes.
-  /// Out of line and cold: a tick whose command did not change (the common case) keeps its code
-  /// as it was without the bound (bench_engine: inlined, the fixed-command tick was up to 6 % and
-  /// the pure one 13 % slower at -O3 -march=native; out of line but not cold, the same at -O3).
-  [[gnu::noinline, gnu::cold]] void rebound(double p) {
+  /// Out of line: a tick whose command did not change (the common case) keeps its code as it was
+  /// without the bound (bench_engine: inlined, the fixed-command tick was up to 6 % and the pure
+  /// one 13 % slower at -O3 -march=native). Not cold: GCC compiles cold code for size, which made
+  /// every sqrt of the bound a libm call (bench_engine, random commands: 10 % slower).
+  [[gnu::noinline]] void rebound(double p) {
     raw_target_ = last_target_;
     bounded_p_ = p;
     bounded_target_ = boundVelocity(raw_target_, p);

@@ -93,7 +93,8 @@ inline void hipSwingPhases(const GaitConfig& c, double tau, double* tau_l, doubl
 /// Lateral hip swing, eq. (17) as printed: C17 (sin(tau_l pi / delta) - sin(tau_r pi / delta)),
 /// delta = Ct0 - Ct1 + 2 pi. The same for both legs (uses tau, not the leg phase); positive while
 /// the left leg swings, which shifts the trunk over the right support foot [rad].
-inline double hipSwing(const GaitConfig& c, double tau) {
+/// Always inlined (the engine's tick calls it once; out of line it was a call on the critical path).
+[[gnu::always_inline]] inline double hipSwing(const GaitConfig& c, double tau) {
   double tau_l = 0.0, tau_r = 0.0;
   hipSwingPhases(c, tau, &tau_l, &tau_r);
   const double delta = c.Ct0 - c.Ct1 + kTwoPi;

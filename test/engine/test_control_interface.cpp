@@ -1,6 +1,8 @@
 // Control Interface, eqs. (20)-(25) (gait-equations.md, "Control Interface").
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include "omni_gait/control_interface.h"
@@ -57,6 +59,12 @@ TEST(ControlInterface, PowHalfIntegerMatchesPow) {
     for (const double r : {0.1, 0.37, 0.999, 1.7}) EXPECT_EQ(detail::powHalfInteger(r, p), std::pow(r, p)) << p;
   }
   EXPECT_EQ(detail::powHalfInteger(0.0, 3.5), 0.0);
+  // Which p take the fast path: 2p an integer in [1, 16], nothing else (not NaN, not beyond 8).
+  for (int twice = 1; twice <= 16; ++twice) EXPECT_TRUE(detail::isHalfIntegerExponent(0.5 * twice)) << twice;
+  for (const double p : {0.0, 0.25, 0.4999999, 3.5000001, 3.25, 7.75, 8.5, 9.0, 1e9, -1.0, -3.5,
+                         std::nan(""), std::numeric_limits<double>::infinity()}) {
+    EXPECT_FALSE(detail::isHalfIntegerExponent(p)) << p;
+  }
 }
 
 // Eq. (20) against its definition written with pow, on random targets and p: the same decision

@@ -7,21 +7,27 @@
 namespace omni_gait {
 namespace detail {
 
-/// sin(x) for |x| <= pi/2: Taylor polynomial of degree 23, truncation error below 2e-18 [1].
+/// sin(x) for |x| <= pi/2: Taylor polynomial of degree 23, truncation error below 2e-18 [1],
+/// evaluated by Estrin's scheme (powers z, z^2, z^4, z^8 of z = x^2 and the coefficient pairs in
+/// parallel): about 5 multiply-add steps deep instead of Horner's 11, and the tick waits on it.
 inline double sinPoly(double x) {
-  const double z = x * x;
-  return x + x * z * (-1.0 / 6 + z * (1.0 / 120 + z * (-1.0 / 5040 + z * (1.0 / 362880 +
-         z * (-1.0 / 39916800 + z * (1.0 / 6227020800 + z * (-1.0 / 1307674368000 +
-         z * (1.0 / 355687428096000 + z * (-1.0 / 121645100408832000 +
-         z * (1.0 / 51090942171709440000.0 + z * (-1.0 / 25852016738884976640000.0)))))))))));
+  const double z = x * x, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const double p0 = -1.0 / 6 + z * (1.0 / 120), p1 = -1.0 / 5040 + z * (1.0 / 362880);
+  const double p2 = -1.0 / 39916800 + z * (1.0 / 6227020800);
+  const double p3 = -1.0 / 1307674368000 + z * (1.0 / 355687428096000);
+  const double p4 = -1.0 / 121645100408832000 + z * (1.0 / 51090942171709440000.0);
+  const double p5 = -1.0 / 25852016738884976640000.0;
+  return x + x * z * ((p0 + z2 * p1) + z4 * (p2 + z2 * p3) + z8 * (p4 + z2 * p5));
 }
 
-/// cos(x) for |x| <= pi/4: Taylor polynomial of degree 16, truncation error below 3e-18 [1].
+/// cos(x) for |x| <= pi/4: Taylor polynomial of degree 16, truncation error below 3e-18 [1]
+/// (Estrin's scheme, as sinPoly()).
 inline double cosPolyQuarter(double x) {
-  const double z = x * x;
-  return 1.0 + z * (-0.5 + z * (1.0 / 24 + z * (-1.0 / 720 + z * (1.0 / 40320 +
-         z * (-1.0 / 3628800 + z * (1.0 / 479001600 + z * (-1.0 / 87178291200 +
-         z * (1.0 / 20922789888000))))))));
+  const double z = x * x, z2 = z * z, z4 = z2 * z2;
+  const double p0 = -0.5 + z * (1.0 / 24), p1 = -1.0 / 720 + z * (1.0 / 40320);
+  const double p2 = -1.0 / 3628800 + z * (1.0 / 479001600);
+  const double p3 = -1.0 / 87178291200 + z * (1.0 / 20922789888000);
+  return 1.0 + z * ((p0 + z2 * p1) + z4 * (p2 + z2 * p3));
 }
 
 /// sin(x) for |x| <= pi (the motion phase): sin(x) = sin(pi - x) folds it into [-pi/2, pi/2]
