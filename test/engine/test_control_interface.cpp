@@ -84,13 +84,17 @@ TEST(ControlInterface, BoundEq20MatchesTheDefinitionWithPow) {
     const Eigen::Vector3d b = boundVelocity(v, p);
     if (n > 1.0) {
       ++bounded;
-      EXPECT_LT((b - v / n).cwiseAbs().maxCoeff(), 4e-16) << v.transpose() << " p " << p;
+      // v / n with either side's n (see below): 3 ulp of the largest component apart without FMA
+      // contraction, 4 with it (-march=native).
+      EXPECT_LT((b - v / n).cwiseAbs().maxCoeff(), 6e-16) << v.transpose() << " p " << p;
       EXPECT_NEAR(pNorm(b, p), 1.0, 1e-15);
     } else {
       ++kept;
       EXPECT_EQ(b, v) << "within the bound: unchanged";
     }
-    EXPECT_NEAR(pNorm(v, p), n, 4e-16 * n);
+    // Both sides round (the definition: three pow and a root; pNorm: the scaled sum): 2 ulp apart
+    // at most where the compiler contracts multiply-adds (-march=native with FMA), 1 without.
+    EXPECT_NEAR(pNorm(v, p), n, 5e-16 * n);
   }
   EXPECT_GT(bounded, 10000);
   EXPECT_GT(kept, 1000);

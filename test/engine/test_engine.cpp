@@ -85,7 +85,9 @@ TEST(Engine, HaltedOutputsTheHaltPose) {
     EXPECT_EQ(o.blend, 0.0);
     for (int s = 0; s < 2; ++s) {
       const LegJoints h = haltJoints(GaitConfig{}, static_cast<Side>(s));
-      for (int j = 0; j < 6; ++j) EXPECT_EQ(o.legs[s][j], h[j]);
+      // The same Leg Interface, but the engine's both-legs call (vectorized) and this one-leg call
+      // may contract multiply-adds differently (-march=native with FMA): equal to 1e-15 rad.
+      for (int j = 0; j < 6; ++j) EXPECT_NEAR(o.legs[s][j], h[j], 1e-15);
     }
   }
 }
