@@ -104,9 +104,10 @@ void printNodeParamTable() {
     else if (v.integer) std::snprintf(value, sizeof value, "%d", *v.integer);
     else if (v.frame) std::snprintf(value, sizeof value, "`%s`", v.frame->c_str());
     else if (v.names) std::snprintf(value, sizeof value, "the joint's name");
+    else if (v.path) std::snprintf(value, sizeof value, "%s", v.path->value.empty() ? "none" : v.path->value.c_str());
     else std::snprintf(value, sizeof value, "0");
     std::string range = "-";
-    if (!v.frame && !v.names) {
+    if (!v.frame && !v.names && !v.path) {
       range = omni_gait::formatBounds(p.range);
       if (p.range_note[0]) range += std::string(" (") + p.range_note + ")";
     }

@@ -237,4 +237,125 @@ bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::stri
   return true;
 }
 
+bool saveReferenceYaml(const std::string& path, const LimitCycleReference& reference, std::string* error) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) {
+    *error = "cannot write the reference file '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  std::fprintf(f,
+               "# The balance feedback's limit-cycle reference (omni_gait, limit_cycle_reference.h), recorded while\n"
+               "# walking: per phase sample j (tau = -pi + j 2 pi / phase_bins) and velocity sample i (Vx = -1 + 2 i /\n"
+               "# (velocity_bins - 1)) the trunk's fused pitch and roll [rad], their rates [rad/s] and the confidence.\n"
+               "reference:\n  phase_bins: %d\n  velocity_bins: %d\n  cells:  # [j, i, pitch, roll, pitch_rate, roll_rate, confidence]\n",
+               LimitCycleReference::kPhaseBins, LimitCycleReference::kVelocityBins);
+  int rows = 0;
+  for (int i = 0; i < LimitCycleReference::kVelocityBins; ++i) {
+    for (int j = 0; j < LimitCycleReference::kPhaseBins; ++j) {
+      const LimitCycleReference::Estimate e = reference.cell(j, i);
+      if (!(e.confidence > 0.0)) continue;
+      std::fprintf(f, "    - [%d, %d, %.17g, %.17g, %.17g, %.17g, %.17g]\n", j, i, e.value[0], e.value[1], e.value[2],
+                   e.value[3], e.confidence);
+      ++rows;
+    }
+  }
+  if (rows == 0) std::fprintf(f, "    []\n");
+  const bool ok = std::ferror(f) == 0;
+  if (std::fclose(f) != 0 || !ok) {
+    *error = "cannot write the reference file '" + path + "': " + std::strerror(errno);
+    return false;
+  }
+  return true;
+}
+
+bool loadReferenceYaml(const std::string& path, LimitCycleReference* reference, std::string* error) {
+  std::string text;
+  if (!readTextFile(path, "reference file", &text, error)) return false;
+  const std::string where = "reference file '" + path + "'";
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    *error = "malformed " + where + ": " + e.what();
+    return false;
+  }
+  if (!root.IsMap() || !root["reference"] || !root["reference"].IsMap()) {
+    *error = where + " has no map 'reference' (walk_probe --save-reference writes one)";
+    return false;
+  }
+  const YAML::Node r = root["reference"];
+  auto integer = [&](const char* key, int want) {
+    int v = -1;
+    try {
+      v = r[key].as<int>();
+    } catch (const YAML::Exception&) {
+      *error = where + ": reference/" + key + " is missing or not an integer";
+      return false;
+    }
+    if (v != want) {
+      *error = where + ": reference/" + key + " is " + std::to_string(v) + ", this build's reference has " +
+               std::to_string(want);
+      return false;
+    }
+    return true;
+  };
+  if (!integer("phase_bins", LimitCycleReference::kPhaseBins) ||
+      !integer("velocity_bins", LimitCycleReference::kVelocityBins))
+    return false;
+  const YAML::Node cells = r["cells"];
+  if (!cells || !cells.IsSequence()) {
+    *error = where + ": reference/cells is missing or not a list of rows";
+    return false;
+  }
+  LimitCycleReference loaded;
+  std::vector<bool> seen(LimitCycleReference::kPhaseBins * LimitCycleReference::kVelocityBins, false);
+  int row = 0;
+  for (const YAML::Node& c : cells) {
+    ++row;
+    const std::string at = where + ": reference/cells row " + std::to_string(row);
+    if (c.IsSequence() && c.size() == 0) continue;  // the empty reference's placeholder
+    double v[7];
+    bool numbers = c.IsSequence() && c.size() == 7;
+    for (std::size_t k = 0; numbers && k < 7; ++k) {
+      try {
+        if (!c[k].IsScalar()) throw YAML::Exception(YAML::Mark::null_mark(), "not a scalar");
+        v[k] = c[k].as<double>();
+      } catch (const YAML::Exception&) {
+        numbers = false;
+      }
+    }
+    if (!numbers) {
+      *error = at + " is not 7 numbers [j, i, pitch, roll, pitch_rate, roll_rate, confidence]";
+      return false;
+    }
+    auto sample = [](double x, int n) { return x >= 0.0 && x < n && x == std::floor(x); };
+    if (!sample(v[0], LimitCycleReference::kPhaseBins) || !sample(v[1], LimitCycleReference::kVelocityBins)) {
+      *error = at + ": sample index (" + detail::formatNumber(v[0]) + ", " + detail::formatNumber(v[1]) + ") is not a phase sample 0.." +
+               std::to_string(LimitCycleReference::kPhaseBins - 1) + " and a velocity sample 0.." +
+               std::to_string(LimitCycleReference::kVelocityBins - 1);
+      return false;
+    }
+    const int j = static_cast<int>(v[0]), i = static_cast<int>(v[1]);
+    const int cell = i * LimitCycleReference::kPhaseBins + j;
+    if (seen[cell]) {
+      *error = at + ": cell (" + std::to_string(j) + ", " + std::to_string(i) + ") is listed twice";
+      return false;
+    }
+    seen[cell] = true;
+    for (int k = 2; k < 6; ++k) {
+      if (!std::isfinite(v[k])) {
+        *error = at + ": a non-finite value";
+        return false;
+      }
+    }
+    if (!(v[6] > 0.0 && v[6] <= 1.0)) {
+      *error = at + ": confidence " + detail::formatNumber(v[6]) + " is not in (0, 1]";
+      return false;
+    }
+    loaded.setCell(j, i, LimitCycleReference::Signals(v[2], v[3], v[4], v[5]), v[6]);
+  }
+  *reference = loaded;
+  return true;
+}
+
 }  // namespace omni_gait

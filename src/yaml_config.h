@@ -7,6 +7,7 @@
 
 #include "omni_gait/config.h"
 #include "omni_gait/feedback_config.h"
+#include "omni_gait/limit_cycle_reference.h"
 #include "node/node_param_table.h"  // nodeParamKeys(): the gait node's keys, which loadConfigYaml skips
 
 namespace omni_gait {
@@ -31,5 +32,19 @@ bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, 
 /// No `feedback` map, an unknown key, a value of the wrong type, or a set that fails validation:
 /// false with one line in `*error` naming the key (as feedback/<name>), `*config` untouched.
 bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::string* error);
+
+/// Saves the balance feedback's limit-cycle reference (limit_cycle_reference.h), recorded by a
+/// walk, to `path` as YAML: `reference: {phase_bins: 36, velocity_bins: 5, cells: [[j, i, pitch,
+/// roll, pitch_rate, roll_rate, confidence], ...]}`, one row per cell with a confidence above 0
+/// (phase sample j, velocity sample i; angles [rad], rates [rad/s], 17 digits). A file that cannot
+/// be written: false with one line in `*error`.
+bool saveReferenceYaml(const std::string& path, const LimitCycleReference& reference, std::string* error);
+
+/// Loads a reference saved by saveReferenceYaml() into `*reference` (cells not listed: nothing
+/// learned there). A file readTextFile refuses, malformed YAML, no `reference` map, other bin
+/// counts, a row that is not 7 numbers, a sample index out of range, a cell listed twice, a
+/// non-finite value or a confidence outside (0, 1]: false with one line naming the problem (and
+/// the row), `*reference` untouched.
+bool loadReferenceYaml(const std::string& path, LimitCycleReference* reference, std::string* error);
 
 }  // namespace omni_gait

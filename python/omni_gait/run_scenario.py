@@ -3,7 +3,7 @@
     rosrun omni_gait run_scenario FILE.yaml [--report PATH] [--config GAIT.yaml] [--urdf ROBOT.urdf]
                                             [--robot ROBOT.yaml] [--servo-config SERVO.yaml] [--quiet]
                                             [--keep-logs] [--attach] [--rsp] [--in-process] [--no-check] [--bag FILE]
-                                            [--feedback FEEDBACK.yaml] [--nodes nodelets|separate]
+                                            [--feedback FEEDBACK.yaml] [--reference REFERENCE.yaml] [--nodes nodelets|separate]
                                             [--cpu auto|off|N]
 
 Starts its own ROS master on a free port (parallel runs do not collide), sim_node (lock-step, as
@@ -41,8 +41,8 @@ from .in_process import run_in_process
 from .report import write_results
 from .robot import Robot, package_dir
 from .ros_backend import BAG_TOPICS
-from .scenario import (PROG, ScenarioError, check_gait_config, check_simulation, fall_criteria, load_feedback_map,
-                       load_scenario, write_merged_configs)
+from .scenario import (PROG, ScenarioError, check_gait_config, check_simulation, fall_criteria, feedback_on,
+                       load_feedback_map, load_scenario, write_merged_configs)
 
 
 def main(argv):
@@ -81,6 +81,9 @@ def main(argv):
     ap.add_argument('--feedback', help='balance feedback parameters: a file with a feedback: map '
                     '(config/feedback_sagittal.yaml), closed loop in both backends as gait_node with them '
                     '(default: the gait config\'s own feedback map, if any; none: open loop)')
+    ap.add_argument('--reference', help='a limit-cycle reference recorded by walk_probe --save-reference: the '
+                    'balance feedback starts with it instead of learning it first (both backends; needs the '
+                    'feedback on: --feedback or the gait config\'s feedback map; gait_node: ~feedback_reference)')
     ap.add_argument('--no-check', action='store_true',
                     help='skip the checks of the gait config and the simulator configuration before the start '
                     '(gait_pattern, walk_probe --check); the nodes check them again at start-up')
@@ -112,6 +115,16 @@ def main(argv):
             if args.attach:
                 raise ScenarioError('--feedback: not possible with --attach (the nodes are already running)')
             s['feedback'] = load_feedback_map(args.feedback, '--feedback')   # over the gait config's own, in both backends
+        if args.reference:
+            if args.attach:
+                raise ScenarioError('--reference: not possible with --attach (the nodes are already running)')
+            if not os.path.isfile(args.reference):
+                raise ScenarioError('--reference: no such file %s' % args.reference)
+            fb = s['feedback'] if s.get('feedback') is not None else (cfg or {}).get('feedback')
+            if not feedback_on({'feedback': fb}):
+                raise ScenarioError('--reference: the balance feedback is off (give --feedback FILE, or a gait '
+                                    'config whose feedback map has enabled: true)')
+            s['feedback_reference'] = os.path.abspath(args.reference)   # gait_node runs in ~/.ros
         err = ros_backend.check_cpu(args.cpu)
         if err:
             raise ScenarioError(err)

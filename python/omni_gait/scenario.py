@@ -271,6 +271,8 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
             gait[k] = v
     if scenario.get('feedback') is not None:   # run_scenario --feedback
         gait['feedback'] = scenario['feedback']
+    if scenario.get('feedback_reference'):   # run_scenario --reference (an absolute path)
+        gait['feedback_reference'] = scenario['feedback_reference']
     gait['cmd_timeout'] = CMD_TIMEOUT
     gait_path = os.path.join(tmp, 'gait.yaml')
     with open(gait_path, 'w') as f:
@@ -336,6 +338,8 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot):
         args += ['--robot', robot.description]
     if feedback_on(gait):   # closed loop, as gait_node with this config
         args += ['--feedback', gait_path]
+        if gait.get('feedback_reference'):   # as gait_node's ~feedback_reference
+            args += ['--reference', gait['feedback_reference']]
     segs = []
     if bounds and bounds[0] > 0:
         segs.append('stop,%.6f' % (bounds[0] * DT))

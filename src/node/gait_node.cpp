@@ -16,6 +16,7 @@
 #include <cstring>
 
 #include "node/command.h"
+#include "yaml_config.h"  // loadReferenceYaml (~feedback_reference)
 
 namespace omni_gait {
 namespace node {
@@ -117,6 +118,15 @@ bool GaitNode::init(std::string* error) {
     }
   }
   feedback_ = BalanceFeedback(valid_feedback);
+  const std::string& reference = params_.node.feedback_reference.value;
+  if (!reference.empty()) {
+    std::string why;
+    if (!loadReferenceYaml(reference, &feedback_.reference(), &why)) {
+      *error = "invalid parameter ~feedback_reference: " + why;
+      return false;
+    }
+    ROS_INFO("gait_node: balance feedback reference loaded from %s", reference.c_str());
+  }
 
   // Write the defaults of absent gait parameters back, so that rosparam get shows every value;
   // say which (a parameter deleted while the node was down comes back as Table I's value).

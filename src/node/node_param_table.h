@@ -21,6 +21,12 @@
 namespace omni_gait {
 namespace node {
 
+/// A file path parameter: any string, empty for none (the file is checked where it is loaded).
+struct FilePath {
+  std::string value;
+  bool operator==(const FilePath& o) const { return value == o.value; }
+};
+
 /// The node's own settings. Each has its entry in nodeParams(); the initializers are the defaults.
 struct NodeSettings {
   double rate = 100.0;  ///< control rate ~rate [Hz]
@@ -47,6 +53,9 @@ struct NodeSettings {
   double max_joint_speed = 10.0;
   robot::JointNameMap joint_names;       ///< ~joint_names/<canonical>: <URDF name>
   robot::JointOffsets joint_offsets;     ///< ~joint_offsets/<canonical>: URDF angle of the gait's zero [rad]
+  /// ~feedback_reference: a limit-cycle reference recorded by walk_probe --save-reference, loaded
+  /// into the balance feedback at start (empty: none, the feedback learns its reference first)
+  FilePath feedback_reference;
 };
 
 /// Where one node parameter's value lives in a NodeSettings. Exactly one pointer is set, and it
@@ -57,6 +66,7 @@ struct NodeValue {
   std::string* frame = nullptr;            ///< a tf frame id: a string, not empty, without spaces
   robot::JointNameMap* names = nullptr;    ///< per joint (<joint>): a string; absent: the joint's own name
   robot::JointOffsets* offsets = nullptr;  ///< per joint (<joint>): a number; absent: 0
+  FilePath* path = nullptr;                ///< a file path: a string, empty for none
 };
 
 /// The NodeValue of each kind of member.
@@ -65,6 +75,7 @@ inline NodeValue valueAt(int* v) { NodeValue r; r.integer = v; return r; }
 inline NodeValue valueAt(std::string* v) { NodeValue r; r.frame = v; return r; }
 inline NodeValue valueAt(robot::JointNameMap* v) { NodeValue r; r.names = v; return r; }
 inline NodeValue valueAt(robot::JointOffsets* v) { NodeValue r; r.offsets = v; return r; }
+inline NodeValue valueAt(FilePath* v) { NodeValue r; r.path = v; return r; }
 
 /// One parameter of the node, declared once.
 struct NodeParam {
@@ -104,6 +115,7 @@ struct NodeParam {
     if (x.integer) return *x.integer == *y.integer;
     if (x.frame) return *x.frame == *y.frame;
     if (x.names) return *x.names == *y.names;
+    if (x.path) return *x.path == *y.path;
     return *x.offsets == *y.offsets;
   }
   /// "number", "integer" or "string" (a per-joint key: of each joint's value).
@@ -114,7 +126,7 @@ struct NodeParam {
 };
 
 /// Number of entries in nodeParams().
-inline constexpr std::size_t kNumNodeParams = 15;
+inline constexpr std::size_t kNumNodeParams = 16;
 
 /// The node's parameters, in the order validation checks them.
 inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
@@ -152,6 +164,8 @@ inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
        [](S& s) { return valueAt(&s.joint_names); }},
       {"joint_offsets/<joint>", "rad", {-2.0 * kPi, 2.0 * kPi}, "", false, false, "the URDF angle of the canonical joint the key names at the gait's zero, as in a robot.yaml",
        [](S& s) { return valueAt(&s.joint_offsets); }},
+      {"feedback_reference", "", {0.0, 0.0}, "", false, false, "a limit-cycle reference recorded by `walk_probe --save-reference` (a file path; empty: none): the balance feedback starts with it instead of learning its reference first",
+       [](S& s) { return valueAt(&s.feedback_reference); }},
   }};
   return table;
 }

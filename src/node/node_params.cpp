@@ -113,6 +113,7 @@ bool readNodeValue(const NodeParam& p, const std::string& name, XmlRpc::XmlRpcVa
                    std::string* error) {
   const NodeValue at = p.at(*s);
   if (at.frame) return readString(v, name, at.frame, error);
+  if (at.path) return readString(v, name, &at.path->value, error);
   double x = 0.0;
   if (!readNumber(v, name, &x, error)) return false;
   if (at.integer) {
@@ -238,6 +239,7 @@ void takeLiveSettings(const NodeSettings& from, NodeSettings* to) {
     else if (src.integer) *dst.integer = *src.integer;
     else if (src.frame) *dst.frame = *src.frame;
     else if (src.names) *dst.names = *src.names;
+    else if (src.path) *dst.path = *src.path;
     else *dst.offsets = *src.offsets;
   }
 }
@@ -256,6 +258,7 @@ std::string validateNodeSettings(const NodeSettings& s) {
       if (!validFrame(*v.frame)) return std::string("invalid parameter ~") + p.name + ": '" + *v.frame + "' is no frame id";
       continue;
     }
+    if (v.path) continue;  // any string; the file is checked where it is loaded
     const double x = p.numberIn(s);
     if (!std::isfinite(x) || !detail::inRange(x, p.range)) return outOfRangeMessage(p, p.name, x);
   }

@@ -203,7 +203,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   std::vector<PushSpec> pushes;
   std::vector<omni_gait_sim::Obstacle> obstacles;
   std::vector<std::pair<std::string, double>> params;
-  std::string feedback_path;
+  std::string feedback_path, reference_path, save_reference_path;
   std::vector<std::pair<double, double>> imu_dropouts;
   for (int i = 0; i < argc; ++i) {
     const std::string a = argv[i];
@@ -242,6 +242,8 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     else if (a == "--in-place-time") in_place_time = parseNumber(val(), "--in-place-time", "");
     else if (a == "--check") check = true;
     else if (a == "--feedback") feedback_path = val();
+    else if (a == "--reference") reference_path = val();
+    else if (a == "--save-reference") save_reference_path = val();
     else if (a == "--imu-dropout") {
       const std::string d = val();
       const std::vector<std::string> p = splitComma(d);
@@ -257,6 +259,8 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   if (segments.empty()) segments.push_back(parseSegment("1,0,0,10"));
   if (!(rate > 0 && rate <= 1000)) fail("--rate must be in (0, 1000] Hz");
   if (!imu_dropouts.empty() && feedback_path.empty()) fail("--imu-dropout needs --feedback");
+  if (!reference_path.empty() && feedback_path.empty()) fail("--reference needs --feedback");
+  if (!save_reference_path.empty() && feedback_path.empty()) fail("--save-reference needs --feedback");
   if (restart_hold < 0) fail("--restart-hold must be >= 0");
   if (!urdf_given || !sim_given || !servo_given) {
     std::string share_error;
@@ -279,6 +283,9 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   omni_gait::FeedbackConfig feedback_cfg;
   if (!feedback_path.empty() && !omni_gait::loadFeedbackYaml(feedback_path, &feedback_cfg, &err)) fail(err);
   omni_gait::BalanceFeedback feedback(feedback_cfg);
+  // A recorded reference (--save-reference of an earlier walk): the corrections act from the
+  // first steps instead of after the reference is learned.
+  if (!reference_path.empty() && !omni_gait::loadReferenceYaml(reference_path, &feedback.reference(), &err)) fail(err);
   const bool closed_loop = !feedback_path.empty();
   // The feedback's extremes over the run, for the summary.
   double fb_max_dev[2] = {0, 0}, fb_max_corr[omni_gait::FeedbackCorrection::kSize - 1] = {};
@@ -583,6 +590,10 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
                 "%.3f roll %.3f, arm pitch %.3f roll %.3f, step sagittal %.3f lateral %.3f rad, phase rate %.3f\n",
                 fb_max_corr[0], fb_max_corr[1], fb_max_corr[2], fb_max_corr[3], fb_max_corr[4], fb_max_corr[5],
                 fb_max_corr[6], fb_max_corr[7], fb_max_corr[8], fb_max_corr[9], fb_max_corr[10]);
+  }
+  if (!save_reference_path.empty()) {
+    if (!omni_gait::saveReferenceYaml(save_reference_path, feedback.reference(), &err)) fail(err);
+    out_text.print("feedback: reference saved to %s\n", save_reference_path.c_str());
   }
   out_text.print("tracking RMS (walking) r_hip_pitch %.4f r_knee %.4f l_hip_pitch %.4f l_knee %.4f rad\n",
               err_walk[0][2].rms(), err_walk[0][3].rms(), err_walk[1][2].rms(), err_walk[1][3].rms());

@@ -940,3 +940,62 @@ TEST(FeedbackConfig, YamlErrorsNameTheKey) {
   EXPECT_NE(load("feedback: {arm_roll: 0.3}").find("feedback/arm_roll is not a map"), std::string::npos);
   EXPECT_NE(load("C8: 0.1").find("no map 'feedback'"), std::string::npos);
 }
+
+// A recorded reference (walk_probe --save-reference / --reference): saved and loaded, every
+// cell's estimate and confidence come back (to 1 ulp: a cell stores confidence x value); a bad
+// file is refused with one line naming the row, the reference untouched.
+TEST(LimitCycleReference, SavedAndLoadedFromYaml) {
+  LimitCycleReference ref;
+  for (int k = 0; k < 500; ++k) {
+    const double tau = wrapPhase(-M_PI + 0.09 * k);
+    ref.learn(tau, 0.4, LimitCycleReference::Signals(0.05 * std::sin(tau), 0.02 * std::cos(tau), 0.1, -0.2), 0.05);
+  }
+  const std::string path = ::testing::TempDir() + "/reference_test.yaml";
+  std::string error;
+  ASSERT_TRUE(saveReferenceYaml(path, ref, &error)) << error;
+  LimitCycleReference back;
+  ASSERT_TRUE(loadReferenceYaml(path, &back, &error)) << error;
+  int learned = 0;
+  for (int i = 0; i < LimitCycleReference::kVelocityBins; ++i)
+    for (int j = 0; j < LimitCycleReference::kPhaseBins; ++j) {
+      const LimitCycleReference::Estimate a = ref.cell(j, i), b = back.cell(j, i);
+      learned += a.confidence > 0.0;
+      EXPECT_EQ(b.confidence, a.confidence) << j << " " << i;
+      for (int s = 0; s < 4; ++s) EXPECT_NEAR(b.value[s], a.value[s], 4e-16 * std::fabs(a.value[s]) + 1e-300);
+    }
+  EXPECT_GT(learned, 36);  // Vx 0.4 lies between two velocity samples: both learned
+  EXPECT_NEAR(back.lookup(0.7, 0.4).value[0], ref.lookup(0.7, 0.4).value[0], 1e-15);
+  EXPECT_FALSE(saveReferenceYaml("/nonexistent_dir/r.yaml", ref, &error));
+  EXPECT_NE(error.find("cannot write the reference file"), std::string::npos) << error;
+
+  auto load = [&](const std::string& text) {
+    const std::string p = ::testing::TempDir() + "/reference_bad.yaml";
+    std::FILE* f = std::fopen(p.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    LimitCycleReference r = ref;
+    std::string e;
+    const bool ok = loadReferenceYaml(p, &r, &e);
+    EXPECT_EQ(r.cell(10, 2).confidence, ok ? r.cell(10, 2).confidence : ref.cell(10, 2).confidence) << "untouched";
+    return ok ? std::string("ok") : e;
+  };
+  const std::string head = "reference: {phase_bins: 36, velocity_bins: 5, cells: [";
+  EXPECT_EQ(load(head + "[3, 2, 0.01, 0.02, 0.1, 0.2, 0.9]]}"), "ok");
+  EXPECT_EQ(load(head + "[]]}"), "ok");
+  EXPECT_NE(load("C8: 0.1").find("no map 'reference'"), std::string::npos);
+  EXPECT_NE(load("reference: {phase_bins: 18, velocity_bins: 5, cells: []}").find("reference/phase_bins is 18"),
+            std::string::npos);
+  EXPECT_NE(load("reference: {velocity_bins: 5, cells: []}").find("reference/phase_bins is missing"), std::string::npos);
+  EXPECT_NE(load("reference: {phase_bins: 36, velocity_bins: 5}").find("reference/cells is missing"), std::string::npos);
+  EXPECT_NE(load(head + "[3, 2, 0.01, 0.02, 0.1, 0.2]]}").find("row 1 is not 7 numbers"), std::string::npos);
+  EXPECT_NE(load(head + "[3, 2, 0.01, x, 0.1, 0.2, 0.5]]}").find("row 1 is not 7 numbers"), std::string::npos);
+  EXPECT_NE(load(head + "[36, 2, 0.01, 0.02, 0.1, 0.2, 0.5]]}").find("row 1: sample index (36, 2)"), std::string::npos);
+  EXPECT_NE(load(head + "[3.5, 2, 0.01, 0.02, 0.1, 0.2, 0.5]]}").find("row 1: sample index"), std::string::npos);
+  EXPECT_NE(load(head + "[1, 0, 0, 0, 0, 0, 0.5], [1, 0, 0, 0, 0, 0, 0.5]]}").find("row 2: cell (1, 0) is listed twice"),
+            std::string::npos);
+  EXPECT_NE(load(head + "[3, 2, .nan, 0.02, 0.1, 0.2, 0.5]]}").find("row 1: a non-finite value"), std::string::npos);
+  EXPECT_NE(load(head + "[3, 2, 0.01, 0.02, 0.1, 0.2, 1.5]]}").find("row 1: confidence 1.5 is not in (0, 1]"),
+            std::string::npos);
+  EXPECT_NE(load(head + "[3, 2, 0.01, 0.02, 0.1, 0.2, 0]]}").find("confidence 0 is not in (0, 1]"), std::string::npos);
+  EXPECT_NE(load("reference: [").find("malformed reference file"), std::string::npos);
+}
