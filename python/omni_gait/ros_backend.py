@@ -385,7 +385,8 @@ class Runner(Recorder):
                 raise NodeDied()
             if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
                     self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.gait_follows_clock()):
+                    self.tgt_sub.get_num_connections() >= 1 and self.gait_follows_clock() and
+                    self.gait_gets_imu()):
                 break
             time.sleep(0.01)
         else:
@@ -399,6 +400,30 @@ class Runner(Recorder):
         _, subs, srvs = rosgraph.Master('/scenario_runner').getSystemState()
         gait = [n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes]
         return any(topic == '/clock' and any(n in nodes for n in gait) for topic, nodes in subs)
+
+    def gait_gets_imu(self):
+        """Whether sim_node's imu reaches gait_node once it subscribes (the balance feedback on):
+        True when the gait's process does not subscribe to /imu, else whether sim_node's process has
+        a connection on /imu to it (its node API's getBusInfo). Before it is made, sim_node's first
+        samples would be lost to the feedback, which a run in-process sees from the first tick (with
+        a recorded reference the corrections act from the start, so the two backends would differ)."""
+        import rosgraph
+        import xmlrpc.client
+        master = rosgraph.Master('/scenario_runner')
+        _, subs, srvs = master.getSystemState()
+        gait = {n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes}
+        want = {n for topic, nodes in subs if topic == '/imu' for n in nodes if n in gait}
+        if not want:
+            return True
+        sims = {n for name, nodes in srvs if name == '/sim_node/push' for n in nodes}
+        have = set()
+        for sim in sims:
+            try:
+                _, _, links = xmlrpc.client.ServerProxy(master.lookupNode(sim)).getBusInfo('/scenario_runner')
+            except Exception:  # noqa: BLE001 - not up yet, or going down: not connected
+                continue
+            have |= {c[1] for c in links if len(c) > 5 and c[2] == 'o' and c[4] == '/imu' and c[5]}
+        return want <= have
 
     def start(self):
         """Applies what is due before the first gait tick, then lets the simulator run (sim_node

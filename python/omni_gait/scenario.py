@@ -337,7 +337,8 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot):
     if robot.description:
         args += ['--robot', robot.description]
     if feedback_on(gait):   # closed loop, as gait_node with this config
-        args += ['--feedback', gait_path]
+        # From tick 1: gait_node's first tick is the first /clock after 0 (tick 0 has none there).
+        args += ['--feedback', gait_path, '--feedback-from', '%.6f' % DT]
         if gait.get('feedback_reference'):   # as gait_node's ~feedback_reference
             args += ['--reference', gait['feedback_reference']]
     segs = []

@@ -199,6 +199,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   double rate = 100.0, restart_hold = 0.0;
   bool soft_start = false, finish_stop = false, start_in_place = false, check = false;
   double in_place_time = 0.0, started_at = 0.0;
+  double feedback_from = 0.0;  // --feedback-from [s]
   std::vector<Segment> segments;
   std::vector<PushSpec> pushes;
   std::vector<omni_gait_sim::Obstacle> obstacles;
@@ -244,6 +245,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     else if (a == "--feedback") feedback_path = val();
     else if (a == "--reference") reference_path = val();
     else if (a == "--save-reference") save_reference_path = val();
+    else if (a == "--feedback-from") feedback_from = parseNumber(val(), "--feedback-from", "");
     else if (a == "--imu-dropout") {
       const std::string d = val();
       const std::vector<std::string> p = splitComma(d);
@@ -261,6 +263,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   if (!imu_dropouts.empty() && feedback_path.empty()) fail("--imu-dropout needs --feedback");
   if (!reference_path.empty() && feedback_path.empty()) fail("--reference needs --feedback");
   if (!save_reference_path.empty() && feedback_path.empty()) fail("--save-reference needs --feedback");
+  if (!(feedback_from >= 0.0 && feedback_from <= 1e6)) fail("--feedback-from must be in [0, 1e6] s");
   if (restart_hold < 0) fail("--restart-hold must be >= 0");
   if (!urdf_given || !sim_given || !servo_given) {
     std::string share_error;
@@ -446,7 +449,9 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
       if (start_in_place && (last_state == omni_gait::MotionState::kHalted || last_state == omni_gait::MotionState::kStarting ||
                              t - started_at < in_place_time - 1e-9))
         in.velocity.setZero();  // emulated engine change: accelerate only after the first step
-      if (closed_loop) {
+      // --feedback-from: no feedback step before it (run_scenario's in-process backend: gait_node's
+      // first tick is the first /clock after 0, this run's tick 0 has no counterpart there).
+      if (closed_loop && t >= feedback_from - 1e-9) {
         // The simulator's IMU (base_link, as sim_node publishes it): orientation in the world,
         // angular velocity in the body frame; none inside an --imu-dropout window.
         bool dropped = false;

@@ -84,7 +84,7 @@ TEST(NodeParamTable, EveryKeyOnceAndNoneOfTheEnginesOrTheFeedbacks) {
   const std::vector<std::string> expected{"rate", "max_velocity", "cmd_timeout", "max_command_ratio", "odom_frame",
                                           "base_frame", "start_blend_time", "start_blend_tolerance",
                                           "joint_states_timeout", "max_joint_speed", "realtime_priority",
-                                          "joint_names", "joint_offsets"};
+                                          "joint_names", "joint_offsets", "feedback_reference"};
   EXPECT_EQ(keys, expected);
 }
 
@@ -111,6 +111,7 @@ TEST(NodeParamTable, EveryDefaultIsValidAndInsideItsRange) {
   EXPECT_EQ(defaults.max_joint_speed, 10.0);
   EXPECT_TRUE(defaults.joint_names.empty());
   EXPECT_TRUE(defaults.joint_offsets.empty());
+  EXPECT_TRUE(defaults.feedback_reference.value.empty());
 }
 
 TEST(NodeParamTable, TheNodeReadsEveryEntryIntoItsMember) {
@@ -121,6 +122,7 @@ TEST(NodeParamTable, TheNodeReadsEveryEntryIntoItsMember) {
     const NodeValue d = p.in(NodeSettings{});
     XmlRpc::XmlRpcValue value;
     if (d.frame) value = std::string("some_frame");
+    else if (d.path) value = std::string("/tmp/some_reference.yaml");
     else if (d.names) value = std::string("r_knee_joint");
     else if (d.offsets) value = 0.25;
     else value = serverValue(p, p.range.lo_open || d.integer ? p.range.lo + 1.0 : p.range.lo);

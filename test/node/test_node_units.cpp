@@ -193,6 +193,7 @@ TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
       {"realtime_priority", [](XmlRpc::XmlRpcValue& v) { v = 0; }},
       {"odom_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("odom"); }},
       {"base_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("base_link"); }},
+      {"feedback_reference", [](XmlRpc::XmlRpcValue& v) { v = std::string("/tmp/reference.yaml"); }},
   };
   for (const std::string& key : omni_gait::nodeParamKeys()) {
     auto it = sample.find(key);

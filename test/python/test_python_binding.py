@@ -25,6 +25,7 @@ import omni_gait
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
 CONFIG = os.path.join(PKG, 'config', 'nimbro_op_sim.yaml')
+FEEDBACK = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
 URDF = os.path.join(PKG, 'urdf', 'omni_gait.urdf')
 SIM = os.path.join(PKG, 'config', 'sim.yaml')
 SERVO = os.path.join(PKG, 'config', 'servo.yaml')
@@ -169,7 +170,13 @@ class WalkProbe(unittest.TestCase):
         for args, words in ((['--bogus'], "walk_probe: error: unknown option '--bogus'"),
                             (['--config', '/no/such.yaml'], "walk_probe: error: cannot read config file '/no/such.yaml'"),
                             (['--segment', '1,0,0'], 'walk_probe: error: --segment takes'),
-                            (['--push', '0.5,no_link,1,0,0', '--check'], "walk_probe: error: --push: ")):
+                            (['--push', '0.5,no_link,1,0,0', '--check'], "walk_probe: error: --push: "),
+                            (['--reference', '/no/ref.yaml', '--check'], 'walk_probe: error: --reference needs --feedback'),
+                            (['--save-reference', '/tmp/r.yaml', '--check'],
+                             'walk_probe: error: --save-reference needs --feedback'),
+                            (['--feedback-from', '-1', '--check'], 'walk_probe: error: --feedback-from must be in'),
+                            (['--feedback', FEEDBACK, '--reference', '/no/ref.yaml', '--check'],
+                             "walk_probe: error: cannot read reference file '/no/ref.yaml'")):
             with self.subTest(args=args):
                 with self.assertRaises(ValueError) as c:
                     omni_gait.walk_probe(args)

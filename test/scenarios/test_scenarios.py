@@ -368,6 +368,58 @@ class Backends(unittest.TestCase):
         self.assertEqual(p.returncode, 2, p.stderr)
         self.assertIn('--feedback: no such file', p.stderr)
 
+    def test_recorded_reference_in_both_backends(self):
+        """--reference FILE (config/feedback_board_reference.yaml, recorded by walk_probe
+        --save-reference): gait_node loads it (~feedback_reference) and walk_probe --reference, so
+        the corrections act from the first steps instead of after the reference is learned (about
+        12 s): the walk moves away from the run without it (by more than 1 cm), and the backends
+        agree as without it (walk_probe's feedback from tick 1, as gait_node's first tick). Bad
+        references: one line (run_scenario: a missing file, the feedback off; walk_probe and
+        gait_node: a malformed file)."""
+        import csv
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_reference_')
+        scenario = os.path.join(PKG, 'tune', 'scenarios', 'feedback_board_2cm.yaml')   # the board not reached in 8 s
+        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_board.yaml'), '--duration', '8']
+        ref = ['--reference', os.path.join(PKG, 'config', 'feedback_board_reference.yaml')]
+        paths = {}
+        for name, extra in (('ros_ref', fb + ref), ('ip_ref', fb + ref + ['--in-process']), ('ip', fb + ['--in-process'])):
+            paths[name] = os.path.join(tmp, name + '.csv')
+            p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
+            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+
+        def xy(name):
+            with open(paths[name]) as f:
+                return [(float(r[1]), float(r[2])) for r in list(csv.reader(f))[1:]]
+
+        def gap(a, b):
+            return max(max(abs(u[0] - v[0]), abs(u[1] - v[1])) for u, v in zip(xy(a), xy(b)))
+        print('largest xy difference per tick [m]: ros_ref-ip_ref %.3g, ip-ip_ref %.3g' % (
+            gap('ros_ref', 'ip_ref'), gap('ip', 'ip_ref')))
+        self.assertLess(gap('ros_ref', 'ip_ref'), 1e-4)
+        self.assertGreater(gap('ip', 'ip_ref'), 0.01)
+
+        def one_line(p, words, code=2):
+            lines = [l for l in p.stderr.splitlines() if l.strip()]
+            self.assertEqual(p.returncode, code, p.stderr)
+            self.assertEqual(len(lines), 1, lines)
+            self.assertIn(words, lines[0])
+        report = os.path.join(tmp, 'bad.json')
+        p, _ = run(scenario, report, '--reference', os.path.join(tmp, 'missing.yaml'), *fb)
+        one_line(p, '--reference: no such file')
+        p, _ = run(scenario, report, *ref)   # the shipped gait config: feedback off
+        one_line(p, '--reference: the balance feedback is off')
+        bad = os.path.join(tmp, 'bad_reference.yaml')
+        with open(bad, 'w') as f:
+            f.write('reference: {phase_bins: 36, velocity_bins: 5, cells: [[3, 2, 0.01, 0.02, 0.1, 0.2, 1.5]]}\n')
+        p, _ = run(scenario, report, '--reference', bad, '--in-process', *fb)
+        self.assertNotEqual(p.returncode, 0, p.stderr)
+        self.assertIn("reference file '%s': reference/cells row 1: confidence 1.5 is not in (0, 1]" % bad, p.stderr)
+        p, _ = run(scenario, report, '--reference', bad, *fb, timeout=200.0)   # refused before the start
+        one_line(p, "reference file '%s': reference/cells row 1: confidence 1.5" % bad)
+        p, _ = run(scenario, report, '--reference', bad, '--no-check', *fb, timeout=200.0)   # gait_node's own check
+        self.assertNotEqual(p.returncode, 0, p.stderr)
+        self.assertIn("invalid parameter ~feedback_reference: reference file '%s'" % bad, p.stderr)
+
     def compare(self, scenario, args):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_backends_')
         reps = {}
