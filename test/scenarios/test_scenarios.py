@@ -330,23 +330,11 @@ class Backends(unittest.TestCase):
         (5e-6 m per tick): in simulated time gait_node's tick at t waits for sim_node's imu sample
         stamped t, the sample walk_probe feeds. Through ROS twice: the same trajectory to the last
         digit. Bad --feedback files: one line."""
-        import csv
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_feedback_')
         scenario = os.path.join(HERE, 'push_forward.yaml')
         fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]
-        paths = {}
-        for name, extra in (('ros_ol', []), ('ros_fb', fb), ('ros_fb2', fb), ('ip_ol', ['--in-process']),
-                            ('ip_fb', fb + ['--in-process'])):
-            paths[name] = os.path.join(tmp, name + '.csv')
-            p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
-            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
-
-        def xy(name):
-            with open(paths[name]) as f:
-                return [(float(r[1]), float(r[2])) for r in list(csv.reader(f))[1:]]
-
-        def gap(a, b):
-            return max(max(abs(u[0] - v[0]), abs(u[1] - v[1])) for u, v in zip(xy(a), xy(b)))
+        paths, gap = self.trajectories(scenario, tmp, (('ros_ol', []), ('ros_fb', fb), ('ros_fb2', fb),
+                                                       ('ip_ol', ['--in-process']), ('ip_fb', fb + ['--in-process'])))
         d = {k: gap(*k) for k in (('ros_ol', 'ip_ol'), ('ros_fb', 'ip_fb'), ('ros_ol', 'ros_fb'), ('ip_ol', 'ip_fb'))}
         print('largest xy difference per tick [m]: %s' % ', '.join('%s-%s %.3g' % (k[0], k[1], v) for k, v in d.items()))
         self.assertLess(d[('ros_ol', 'ip_ol')], 1e-4)
@@ -376,23 +364,12 @@ class Backends(unittest.TestCase):
         agree as without it (walk_probe's feedback from tick 1, as gait_node's first tick). Bad
         references: one line (run_scenario: a missing file, the feedback off; walk_probe and
         gait_node: a malformed file)."""
-        import csv
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_reference_')
         scenario = os.path.join(PKG, 'tune', 'scenarios', 'feedback_board_2cm.yaml')   # the board not reached in 8 s
         fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_board.yaml'), '--duration', '8']
         ref = ['--reference', os.path.join(PKG, 'config', 'feedback_board_reference.yaml')]
-        paths = {}
-        for name, extra in (('ros_ref', fb + ref), ('ip_ref', fb + ref + ['--in-process']), ('ip', fb + ['--in-process'])):
-            paths[name] = os.path.join(tmp, name + '.csv')
-            p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
-            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
-
-        def xy(name):
-            with open(paths[name]) as f:
-                return [(float(r[1]), float(r[2])) for r in list(csv.reader(f))[1:]]
-
-        def gap(a, b):
-            return max(max(abs(u[0] - v[0]), abs(u[1] - v[1])) for u, v in zip(xy(a), xy(b)))
+        _, gap = self.trajectories(scenario, tmp, (('ros_ref', fb + ref), ('ip_ref', fb + ref + ['--in-process']),
+                                                   ('ip', fb + ['--in-process'])))
         print('largest xy difference per tick [m]: ros_ref-ip_ref %.3g, ip-ip_ref %.3g' % (
             gap('ros_ref', 'ip_ref'), gap('ip', 'ip_ref')))
         self.assertLess(gap('ros_ref', 'ip_ref'), 1e-4)
@@ -419,6 +396,24 @@ class Backends(unittest.TestCase):
         p, _ = run(scenario, report, '--reference', bad, '--no-check', *fb, timeout=200.0)   # gait_node's own check
         self.assertNotEqual(p.returncode, 0, p.stderr)
         self.assertIn("invalid parameter ~feedback_reference: reference file '%s'" % bad, p.stderr)
+
+    def trajectories(self, scenario, tmp, runs):
+        """Runs `scenario` once per (name, extra arguments) of `runs` with --trajectory; returns the
+        trajectory files by name and gap(a, b): the largest x or y difference per tick [m]."""
+        import csv
+        paths = {}
+        for name, extra in runs:
+            paths[name] = os.path.join(tmp, name + '.csv')
+            p, _ = run(scenario, os.path.join(tmp, name + '.json'), '--trajectory', paths[name], *extra, timeout=200.0)
+            self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
+
+        def xy(name):
+            with open(paths[name]) as f:
+                return [(float(r[1]), float(r[2])) for r in list(csv.reader(f))[1:]]
+
+        def gap(a, b):
+            return max(max(abs(u[0] - v[0]), abs(u[1] - v[1])) for u, v in zip(xy(a), xy(b)))
+        return paths, gap
 
     def compare(self, scenario, args):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_backends_')
