@@ -5,7 +5,8 @@
 # where open loop and config/feedback_sagittal.yaml fall or stop in front of them, but walking forward
 # at full gait velocity it falls after 19 s, backward at full gait velocity after 17 s, its heading
 # drifts (up to 37 deg in 45 s on the board runs), and it is weaker against pushes (README). The
-# reference must be learned at the walking speed first (about 12 s of walking before the board).
+# reference must be learned at the walking speed first (about 12 s of walking before the board), or
+# recorded: config/feedback_board_recorded.yaml with config/feedback_board_reference.yaml.
 #   walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,2 --segment 0.4018,0,0,43 \
 #              --obstacle 0.3,1.0,0.02,2.15,0,0.01 --feedback config/feedback_board.yaml
 #   run_scenario tune/scenarios/feedback_board_2cm_long.yaml --feedback config/feedback_board.yaml

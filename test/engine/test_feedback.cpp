@@ -916,6 +916,26 @@ TEST(FeedbackConfig, ShippedYamlIsOffAndListsEveryParameter) {
   EXPECT_TRUE(loadConfigYaml(path, &g, &a, &error)) << error;
 }
 
+// config/feedback_board_recorded.yaml is config/feedback_board.yaml with the reference frozen
+// (learn_strides 0), for its recorded reference config/feedback_board_reference.yaml: every other
+// parameter the same, and that reference loads.
+TEST(FeedbackConfig, TheBoardsRecordedSetIsTheBoardSetFrozen) {
+  const std::string dir = std::string(OMNI_GAIT_SOURCE_DIR) + "/config/";
+  FeedbackConfig board, recorded;
+  std::string error;
+  ASSERT_TRUE(loadFeedbackYaml(dir + "feedback_board.yaml", &board, &error)) << error;
+  ASSERT_TRUE(loadFeedbackYaml(dir + "feedback_board_recorded.yaml", &recorded, &error)) << error;
+  EXPECT_TRUE(recorded.enabled);
+  EXPECT_EQ(recorded.enabled, board.enabled);
+  EXPECT_EQ(recorded.learn_strides, 0.0);
+  EXPECT_GT(board.learn_strides, 0.0);
+  for (const FeedbackParam& p : feedbackParams())
+    if (p.name() != "learn_strides") EXPECT_EQ(p.of(recorded), p.of(board)) << p.name();
+  LimitCycleReference ref;
+  ASSERT_TRUE(loadReferenceYaml(dir + "feedback_board_reference.yaml", &ref, &error)) << error;
+  EXPECT_GT(ref.lookup(0.0, 0.4018).confidence, 0.8);   // recorded at V~x 0.4018 for 120 s
+}
+
 TEST(FeedbackConfig, YamlErrorsNameTheKey) {
   const std::string dir = ::testing::TempDir();
   auto load = [&](const std::string& text) {

@@ -33,7 +33,7 @@ r = json.load(open(sys.argv[2]))
 edge = float(sys.argv[3])
 past = next((row for row in rows if float(row['x']) > edge + 0.3 + 0.05), None)
 ok = past is not None and abs(float(past['y'])) < 0.45
-print('%d edge %.2f m: %s  fell %s  final x %.2f y %.2f yaw %.2f rad' % (
+print('%d edge %.3f m: %s  fell %s  final x %.2f y %.2f yaw %.2f rad' % (
     ok, edge, 'crossed at t %s s' % past['t'] if ok else 'not crossed', 'yes' if r['fell'] else 'no',
     r['final_pose']['x'], r['final_pose']['y'], r['final_pose']['yaw']))
 EOF

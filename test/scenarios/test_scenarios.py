@@ -366,7 +366,7 @@ class Backends(unittest.TestCase):
         gait_node: a malformed file)."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_reference_')
         scenario = os.path.join(PKG, 'tune', 'scenarios', 'feedback_board_2cm.yaml')   # the board not reached in 8 s
-        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_board.yaml'), '--duration', '8']
+        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_board_recorded.yaml'), '--duration', '8']
         ref = ['--reference', os.path.join(PKG, 'config', 'feedback_board_reference.yaml')]
         _, gap = self.trajectories(scenario, tmp, (('ros_ref', fb + ref), ('ip_ref', fb + ref + ['--in-process']),
                                                    ('ip', fb + ['--in-process'])))
