@@ -212,6 +212,7 @@ bool GaitNode::init(std::string* error) {
   }
   // Last: a client that sees ~walk_in_place finds every subscription above in place (in a nodelet
   // manager the master shows the process's /clock subscription, not this node's).
+  save_reference_srv_ = pnh_.advertiseService("save_feedback_reference", &GaitNode::saveReferenceCallback, this);
   walk_srv_ = pnh_.advertiseService("walk_in_place", &GaitNode::walkInPlaceCallback, this);
 
   int arm_joints = static_cast<int>(layout_.slots.size()) - 2 * LegJoints::kSize;
@@ -303,6 +304,36 @@ void GaitNode::updateImuSubscription(bool enabled) {
     imu_sub_.shutdown();
     imu_sub_ = ros::Subscriber();
   }
+}
+
+bool GaitNode::saveReferenceCallback(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::lock_guard<std::mutex> one_at_a_time(save_reference_mutex_);
+  const std::string& path = params_.node.feedback_reference_save.value;  // read at start only
+  res.success = false;
+  if (path.empty()) {
+    res.message = "~feedback_reference_save is not set: no file to write the reference to";
+  } else {
+    reference_request_.store(1, std::memory_order_release);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (reference_request_.load(std::memory_order_acquire) != 2 && std::chrono::steady_clock::now() < deadline)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    if (reference_request_.exchange(0, std::memory_order_acq_rel) != 2) {
+      res.message = "no control tick within 2 s wall (is the clock running?): nothing saved";
+    } else {
+      std::string why;
+      double confidence = 0.0;
+      for (int i = 0; i < LimitCycleReference::kVelocityBins; ++i)
+        for (int j = 0; j < LimitCycleReference::kPhaseBins; ++j)
+          confidence = std::max(confidence, reference_copy_.cell(j, i).confidence);
+      res.success = saveReferenceYaml(path, reference_copy_, &why);
+      char buf[96];
+      std::snprintf(buf, sizeof buf, " (largest cell confidence %.2f)", confidence);
+      res.message = res.success ? "reference saved to " + path + buf : why;
+    }
+  }
+  if (res.success) ROS_INFO("gait_node: %s", res.message.c_str());
+  else ROS_WARN("gait_node: ~save_feedback_reference: %s", res.message.c_str());
+  return true;
 }
 
 bool GaitNode::walkInPlaceCallback(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res) {
@@ -629,6 +660,10 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   bool fresh_imu = false;
   const ImuData& imu = imu_buffer_.read(&fresh_imu);
   in.feedback = feedback_.step(dt, fresh_imu && imu.seq != 0 ? &imu.sample : nullptr, last_out_);
+  if (reference_request_.load(std::memory_order_acquire) == 1) {  // ~save_feedback_reference
+    reference_copy_ = feedback_.reference();  // fixed size, no allocation
+    reference_request_.store(2, std::memory_order_release);
+  }
   const GaitOutput out = engine_->step(dt, in);
   last_out_ = out;
   position_limited_[0].store(engine_->positionLimitedTicks(Side::kRight), std::memory_order_relaxed);

@@ -42,6 +42,7 @@
 #include <sensor_msgs/Imu.h>
 #include <sensor_msgs/JointState.h>
 #include <std_srvs/SetBool.h>
+#include <std_srvs/Trigger.h>
 
 #include <atomic>
 #include <memory>
@@ -123,6 +124,9 @@ class GaitNode {
   void pollParams();
   void cmdCallback(const geometry_msgs::Twist::ConstPtr& msg);
   bool walkInPlaceCallback(std_srvs::SetBool::Request& req, std_srvs::SetBool::Response& res);
+  /// ~save_feedback_reference: the control thread copies the feedback's reference at the end of
+  /// its next tick (only then, a fixed-size copy), this callback writes it to ~feedback_reference_save.
+  bool saveReferenceCallback(std_srvs::Trigger::Request& req, std_srvs::Trigger::Response& res);
   void clockCallback(const rosgraph_msgs::Clock::ConstPtr& msg);
   void jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg);
   void imuCallback(const sensor_msgs::Imu::ConstPtr& msg);
@@ -146,7 +150,11 @@ class GaitNode {
 
   ros::Publisher joint_pub_, state_pub_, odom_pub_;
   ros::Subscriber cmd_sub_, clock_sub_, js_sub_, imu_sub_;  // imu_sub_: init and parameter thread
-  ros::ServiceServer walk_srv_;
+  ros::ServiceServer walk_srv_, save_reference_srv_;
+  // ~save_feedback_reference: 0 idle, 1 asked (service), 2 copied (control thread).
+  std::atomic<int> reference_request_{0};
+  LimitCycleReference reference_copy_{};  // written by the control thread between 1 and 2
+  std::mutex save_reference_mutex_;       // one save at a time (a nodelet manager may call in parallel)
   ros::CallbackQueue clock_queue_;  // /clock, served by the control thread itself
   ros::Time latest_clock_{};        // control thread only
 

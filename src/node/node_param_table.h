@@ -56,6 +56,9 @@ struct NodeSettings {
   /// ~feedback_reference: a limit-cycle reference recorded by walk_probe --save-reference, loaded
   /// into the balance feedback at start (empty: none, the feedback learns its reference first)
   FilePath feedback_reference;
+  /// ~feedback_reference_save: where ~save_feedback_reference writes the learned reference
+  /// (empty: the service refuses)
+  FilePath feedback_reference_save;
 };
 
 /// Where one node parameter's value lives in a NodeSettings. Exactly one pointer is set, and it
@@ -126,7 +129,7 @@ struct NodeParam {
 };
 
 /// Number of entries in nodeParams().
-inline constexpr std::size_t kNumNodeParams = 16;
+inline constexpr std::size_t kNumNodeParams = 17;
 
 /// The node's parameters, in the order validation checks them.
 inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
@@ -166,6 +169,8 @@ inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
        [](S& s) { return valueAt(&s.joint_offsets); }},
       {"feedback_reference", "", {0.0, 0.0}, "", false, false, "a limit-cycle reference recorded by `walk_probe --save-reference` (a file path; empty: none): the balance feedback starts with it instead of learning its reference first",
        [](S& s) { return valueAt(&s.feedback_reference); }},
+      {"feedback_reference_save", "", {0.0, 0.0}, "", false, false, "where the service `~save_feedback_reference` (std_srvs/Trigger) writes the balance feedback's learned reference, for `~feedback_reference` or `walk_probe --reference` (a file path; empty: the service refuses)",
+       [](S& s) { return valueAt(&s.feedback_reference_save); }},
   }};
   return table;
 }

@@ -181,6 +181,14 @@ class GaitNodeTest(unittest.TestCase):
         self.assertTrue(self.walk_in_place(False).success)
         self.assertTrue(self.wait_state(GaitState.HALTED, 6.0), 'did not stop stepping')
 
+    def test_5b_save_reference_needs_a_file(self):
+        # ~save_feedback_reference without ~feedback_reference_save (not set here): refused, said why.
+        from std_srvs.srv import Trigger
+        rospy.wait_for_service(NODE + '/save_feedback_reference', 5.0)
+        r = rospy.ServiceProxy(NODE + '/save_feedback_reference', Trigger)()
+        self.assertFalse(r.success)
+        self.assertIn('~feedback_reference_save is not set', r.message)
+
     def test_6_live_rosparam_set(self):
         t0 = time.time()
         rospy.set_param(NODE + '/C2', 0.15)   # halt leg roll 0.1 -> 0.15 rad

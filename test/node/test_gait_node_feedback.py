@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rostest of the gait node's balance feedback (test/node/gait_node_feedback.test): with
 config/feedback.yaml (off) the node does not subscribe to imu and ~state says DISABLED; enabled
-live it subscribes, learns the upright cycle, and a forward tilt beyond the learned one gives the
+live it subscribes, learns the upright cycle (which ~save_feedback_reference writes to a file), and a forward tilt beyond the learned one gives the
 arm pitch correction of its gain; imu silence is a dropout and the correction fades out within a
 step; an invalid gain is refused with one error line naming it; disabled again it unsubscribes."""
 import math
@@ -90,6 +90,25 @@ class GaitNodeFeedbackTest(unittest.TestCase):
         s = self.state()
         self.assertLess(abs(s.deviation_pitch), 0.01)
         self.assertLess(abs(s.correction_arm_pitch), 0.01)
+
+        # ~save_feedback_reference writes the learned reference to ~feedback_reference_save (the
+        # .test's /tmp file): a reference file (walk_probe --reference, ~feedback_reference) whose
+        # cells are the upright cycle (fused pitch about 0) with the confidence ~state reports.
+        import yaml
+        from std_srvs.srv import Trigger
+        path = rospy.get_param(NODE + '/feedback_reference_save')
+        if os.path.exists(path):
+            os.remove(path)
+        rospy.wait_for_service(NODE + '/save_feedback_reference', 5.0)
+        r = rospy.ServiceProxy(NODE + '/save_feedback_reference', Trigger)()
+        self.assertTrue(r.success, r.message)
+        self.assertIn('reference saved to ' + path, r.message)
+        with open(path) as f:
+            ref = yaml.safe_load(f)['reference']
+        self.assertEqual((ref['phase_bins'], ref['velocity_bins']), (36, 5))
+        self.assertEqual(sorted((c[0], c[1]) for c in ref['cells']), [(j, 2) for j in range(36)])  # in place: Vx = 0
+        self.assertTrue(all(len(c) == 7 and abs(c[2]) < 0.01 and 0.0 < c[6] <= 1.0 for c in ref['cells']))
+        self.assertGreater(max(c[6] for c in ref['cells']), 0.9)
 
         # A forward tilt of 0.2 rad, beyond learn_max_deviation (0.1): deviation 0.2, the arm
         # pitch correction at its limit 0.15 (hands back), learning paused.

@@ -84,7 +84,8 @@ TEST(NodeParamTable, EveryKeyOnceAndNoneOfTheEnginesOrTheFeedbacks) {
   const std::vector<std::string> expected{"rate", "max_velocity", "cmd_timeout", "max_command_ratio", "odom_frame",
                                           "base_frame", "start_blend_time", "start_blend_tolerance",
                                           "joint_states_timeout", "max_joint_speed", "realtime_priority",
-                                          "joint_names", "joint_offsets", "feedback_reference"};
+                                          "joint_names", "joint_offsets", "feedback_reference",
+                                          "feedback_reference_save"};
   EXPECT_EQ(keys, expected);
 }
 
@@ -112,6 +113,7 @@ TEST(NodeParamTable, EveryDefaultIsValidAndInsideItsRange) {
   EXPECT_TRUE(defaults.joint_names.empty());
   EXPECT_TRUE(defaults.joint_offsets.empty());
   EXPECT_TRUE(defaults.feedback_reference.value.empty());
+  EXPECT_TRUE(defaults.feedback_reference_save.value.empty());
 }
 
 TEST(NodeParamTable, TheNodeReadsEveryEntryIntoItsMember) {

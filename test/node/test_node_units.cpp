@@ -194,6 +194,7 @@ TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
       {"odom_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("odom"); }},
       {"base_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("base_link"); }},
       {"feedback_reference", [](XmlRpc::XmlRpcValue& v) { v = std::string("/tmp/reference.yaml"); }},
+      {"feedback_reference_save", [](XmlRpc::XmlRpcValue& v) { v = std::string("/tmp/saved.yaml"); }},
   };
   for (const std::string& key : omni_gait::nodeParamKeys()) {
     auto it = sample.find(key);
