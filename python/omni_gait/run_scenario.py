@@ -172,7 +172,9 @@ def main(argv):
             err = None
             print('%s: %s; the simulator configuration is checked by sim_node only' % (PROG, e), file=sys.stderr)
         if err:
-            print('%s: %s: simulator configuration: %s' % (PROG, args.scenario, err), file=sys.stderr)
+            # walk_probe --check also loads the feedback's recorded reference: say so, not "simulator".
+            what = '--reference' if err.startswith('reference file ') else 'simulator configuration'
+            print('%s: %s: %s: %s' % (PROG, args.scenario, what, err), file=sys.stderr)
             return 2
     fall = fall_criteria(pkg)
     timeout = args.timeout or 120.0 + 4.0 * s['duration']

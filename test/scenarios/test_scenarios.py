@@ -392,7 +392,7 @@ class Backends(unittest.TestCase):
         self.assertNotEqual(p.returncode, 0, p.stderr)
         self.assertIn("reference file '%s': reference/cells row 1: confidence 1.5 is not in (0, 1]" % bad, p.stderr)
         p, _ = run(scenario, report, '--reference', bad, *fb, timeout=200.0)   # refused before the start
-        one_line(p, "reference file '%s': reference/cells row 1: confidence 1.5" % bad)
+        one_line(p, "--reference: reference file '%s': reference/cells row 1: confidence 1.5" % bad)
         p, _ = run(scenario, report, '--reference', bad, '--no-check', *fb, timeout=200.0)   # gait_node's own check
         self.assertNotEqual(p.returncode, 0, p.stderr)
         self.assertIn("invalid parameter ~feedback_reference: reference file '%s'" % bad, p.stderr)
