@@ -20,6 +20,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <set>
 #include <string>
@@ -70,10 +71,15 @@ class SimNode::Impl {
     steps_per_period_ = std::max(1, static_cast<int>(std::lround(control_period_ / sim_->dt())));
     for (int j = 0; j < sim_->numJoints(); ++j) index_[sim_->jointName(j)] = j;
 
-    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
-    joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", 10);
-    imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", 10);
-    odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("ground_truth", 10);
+    // Per-period topics with 100 messages of queue per subscriber connection (1 s of simulated
+    // time): lock-stepped at 15-30x, a recorder that is starved for a few milliseconds (rosbag record
+    // of run_scenario --bag beside another test on 2 cores) must not lose periods; with 10 it lost
+    // up to 47 of 600 joint_states once (scenario_determinism).
+    constexpr std::uint32_t kPeriodQueue = 100;
+    clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", kPeriodQueue);
+    joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_states", kPeriodQueue);
+    imu_pub_ = nh_.advertise<sensor_msgs::Imu>("imu", kPeriodQueue);
+    odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("ground_truth", kPeriodQueue);
     fallen_pub_ = pnh_.advertise<std_msgs::Bool>("fallen", 1, true);
     fall_reason_pub_ = pnh_.advertise<std_msgs::String>("fall_reason", 1, true);
     // A deep queue: in lock-step the node reads it only between control periods, and a flood
