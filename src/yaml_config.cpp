@@ -114,16 +114,27 @@ bool readTextFile(const std::string& path, const std::string& what, std::string*
   return true;
 }
 
-bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {
+namespace {
+
+/// readTextFile(path, what) parsed as YAML into `*root`; malformed YAML: "malformed <what>
+/// '<path>': <the parser's message>".
+bool readYamlFile(const std::string& path, const std::string& what, YAML::Node* root, std::string* error) {
   std::string text;
-  if (!readTextFile(path, "config file", &text, error)) return false;
-  YAML::Node root;
+  if (!readTextFile(path, what, &text, error)) return false;
   try {
-    root = YAML::Load(text);
+    *root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    *error = "malformed config file '" + path + "': " + e.what();
+    *error = "malformed " + what + " '" + path + "': " + e.what();
     return false;
   }
+  return true;
+}
+
+}  // namespace
+
+bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {
+  YAML::Node root;
+  if (!readYamlFile(path, "config file", &root, error)) return false;
   if (root.IsNull()) {
     *error = "config file '" + path + "' is empty";
     return false;
@@ -172,16 +183,9 @@ bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, 
 }
 
 bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::string* error) {
-  std::string text;
-  if (!readTextFile(path, "feedback config file", &text, error)) return false;
-  const std::string where = "feedback config file '" + path + "'";
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    *error = "malformed " + where + ": " + e.what();
-    return false;
-  }
+  if (!readYamlFile(path, "feedback config file", &root, error)) return false;
+  const std::string where = "feedback config file '" + path + "'";
   if (!root.IsMap() || !root["feedback"] || !root["feedback"].IsMap()) {
     *error = where + " has no map 'feedback' (feedback: {enabled: false, ...})";
     return false;
@@ -269,16 +273,9 @@ bool saveReferenceYaml(const std::string& path, const LimitCycleReference& refer
 }
 
 bool loadReferenceYaml(const std::string& path, LimitCycleReference* reference, std::string* error) {
-  std::string text;
-  if (!readTextFile(path, "reference file", &text, error)) return false;
-  const std::string where = "reference file '" + path + "'";
   YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    *error = "malformed " + where + ": " + e.what();
-    return false;
-  }
+  if (!readYamlFile(path, "reference file", &root, error)) return false;
+  const std::string where = "reference file '" + path + "'";
   if (!root.IsMap() || !root["reference"] || !root["reference"].IsMap()) {
     *error = where + " has no map 'reference' (walk_probe --save-reference writes one)";
     return false;

@@ -385,34 +385,30 @@ class Runner(Recorder):
                 raise NodeDied()
             if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
                     self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.gait_follows_clock() and
-                    self.gait_gets_imu()):
+                    self.tgt_sub.get_num_connections() >= 1 and self.gait_connected()):
                 break
             time.sleep(0.01)
         else:
             raise RuntimeError('the nodes did not connect within %.0f s' % timeout)
 
-    def gait_follows_clock(self):
-        """Whether the process that serves /gait_node/walk_in_place subscribes to /clock: the
-        executable gait_node, or the nodelet manager that runs it (the master knows processes, not
-        nodelets; gait_node advertises the service after its /clock subscription)."""
-        import rosgraph
-        _, subs, srvs = rosgraph.Master('/scenario_runner').getSystemState()
-        gait = [n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes]
-        return any(topic == '/clock' and any(n in nodes for n in gait) for topic, nodes in subs)
-
-    def gait_gets_imu(self):
-        """Whether sim_node's imu reaches gait_node once it subscribes (the balance feedback on):
-        True when the gait's process does not subscribe to /imu, else whether sim_node's process has
-        a connection on /imu to it (its node API's getBusInfo). Before it is made, sim_node's first
-        samples would be lost to the feedback, which a run in-process sees from the first tick (with
-        a recorded reference the corrections act from the start, so the two backends would differ)."""
+    def gait_connected(self):
+        """Whether gait_node is ready for the first period, from one query of the master: the
+        process that serves /gait_node/walk_in_place (the executable gait_node, or the nodelet
+        manager that runs it: the master knows processes, not nodelets; gait_node advertises the
+        service after its subscriptions) subscribes to /clock, and, if it subscribes to /imu (the
+        balance feedback on), sim_node's process has a connection on /imu to it (its node API's
+        getBusInfo). Before that connection is made, sim_node's first samples would be lost to the
+        feedback, which a run in-process sees from the first tick (with a recorded reference the
+        corrections act from the start, so the two backends would differ)."""
         import rosgraph
         import xmlrpc.client
         master = rosgraph.Master('/scenario_runner')
         _, subs, srvs = master.getSystemState()
         gait = {n for name, nodes in srvs if name == '/gait_node/walk_in_place' for n in nodes}
-        want = {n for topic, nodes in subs if topic == '/imu' for n in nodes if n in gait}
+        by_gait = {topic: gait.intersection(nodes) for topic, nodes in subs}
+        if not by_gait.get('/clock'):
+            return False
+        want = by_gait.get('/imu')
         if not want:
             return True
         sims = {n for name, nodes in srvs if name == '/sim_node/push' for n in nodes}

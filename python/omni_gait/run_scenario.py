@@ -42,7 +42,7 @@ from .report import write_results
 from .robot import Robot, package_dir
 from .ros_backend import BAG_TOPICS
 from .scenario import (PROG, ScenarioError, check_gait_config, check_simulation, fall_criteria, feedback_on,
-                       load_feedback_map, load_scenario, write_merged_configs)
+                       load_feedback_map, load_scenario, merged_feedback, write_merged_configs)
 
 
 def main(argv):
@@ -120,8 +120,7 @@ def main(argv):
                 raise ScenarioError('--reference: not possible with --attach (the nodes are already running)')
             if not os.path.isfile(args.reference):
                 raise ScenarioError('--reference: no such file %s' % args.reference)
-            fb = s['feedback'] if s.get('feedback') is not None else (cfg or {}).get('feedback')
-            if not feedback_on({'feedback': fb}):
+            if not feedback_on({'feedback': merged_feedback(s, cfg or {})}):
                 raise ScenarioError('--reference: the balance feedback is off (give --feedback FILE, or a gait '
                                     'config whose feedback map has enabled: true)')
             s['feedback_reference'] = os.path.abspath(args.reference)   # gait_node runs in ~/.ros

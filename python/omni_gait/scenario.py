@@ -210,6 +210,14 @@ def load_feedback_map(path, label):
     return fb['feedback']
 
 
+def merged_feedback(scenario, gait):
+    """The feedback map a run of `scenario` uses with gait config `gait` (a dict): run_scenario
+    --feedback's (scenario['feedback']) over the gait config's own."""
+    if scenario.get('feedback') is not None:
+        return scenario['feedback']
+    return gait.get('feedback')
+
+
 def feedback_on(gait):
     """Whether gait config `gait` (a dict) switches the balance feedback on, as gait_node reads
     ~feedback/enabled: true (or 1)."""
@@ -269,8 +277,9 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
             gait.setdefault('max_velocity', {}).update(v)
         else:
             gait[k] = v
-    if scenario.get('feedback') is not None:   # run_scenario --feedback
-        gait['feedback'] = scenario['feedback']
+    fb = merged_feedback(scenario, gait)   # run_scenario --feedback over the config's own
+    if fb is not None:
+        gait['feedback'] = fb
     if scenario.get('feedback_reference'):   # run_scenario --reference (an absolute path)
         gait['feedback_reference'] = scenario['feedback_reference']
     gait['cmd_timeout'] = CMD_TIMEOUT
