@@ -39,7 +39,7 @@ endif()
 # The Python package omni_gait (python/omni_gait, setup.py); its binding: cmake/python.cmake.
 catkin_python_setup()
 
-add_message_files(FILES GaitState.msg)
+add_message_files(FILES GaitState.msg RunRecord.msg)
 add_service_files(FILES Push.srv Hold.srv)
 generate_messages(DEPENDENCIES geometry_msgs std_msgs)
 

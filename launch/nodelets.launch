@@ -7,7 +7,9 @@
          roslaunch omni_gait nodelets.launch
          rostopic pub -r 10 /cmd_vel geometry_msgs/Twist '{linear: {x: 0.1}}'
          rosparam set /gait_node/C1 0.03
-       lockstep:=true real_time_factor:=0 runs as fast as the gait answers (run_scenario's way).
+       lockstep:=true real_time_factor:=0 runs as fast as the gait answers (run_scenario's way);
+       with tick_on_clock:=true gait_node ticks inside sim_node's publish of /clock, in its thread
+       (~tick_on_clock: no thread hand-off per period; run_scenario's default).
        More nodelets can join it: rosrun nodelet nodelet load PKG/TYPE omni_gait_manager. The
        standard way works as well (`rosrun nodelet nodelet manager` and one `nodelet load
        omni_gait/SimNodelet MANAGER __name:=sim_node` per nodelet), but each loader is a ROS node
@@ -23,6 +25,7 @@
   <arg name="lockstep" default="false"/>          <!-- wait for the joint_targets of each control tick -->
   <arg name="lockstep_timeout" default="1.0"/>    <!-- [s wall] -->
   <arg name="rsp" default="true" doc="robot_state_publisher (tf of the links)"/>
+  <arg name="tick_on_clock" default="false" doc="gait_node ticks in the thread that delivers /clock (sim_node's)"/>
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="$(arg urdf)"/>
   <group ns="sim_node">
@@ -38,6 +41,7 @@
     <rosparam if="$(eval robot != '')" command="load" file="$(arg robot)"/>
     <rosparam command="load" file="$(arg config)"/>
     <rosparam if="$(eval feedback != '')" command="load" file="$(arg feedback)"/>
+    <param if="$(arg tick_on_clock)" name="tick_on_clock" value="1"/>
   </group>
   <node pkg="omni_gait" type="nodelet_host" name="omni_gait_manager" output="screen" required="true"
         args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet"/>

@@ -158,7 +158,7 @@ def claim_cpu(choice, rsp=False, nodes='nodelets', lock_dir=None):
     return None, None
 
 
-def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets=False):
+def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets=False, tick_on_clock=False):
     robot = as_robot(robot, pkg)
     servo_path, gait_path, sim_config = write_merged_configs(tmp, pkg, scenario, gait_config, robot)
 
@@ -176,7 +176,20 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets
         yaml.safe_dump(sim, f)
 
     # sim_node and gait_node on one CPU (claim_cpu()); the runner and the rest stay unpinned.
-    prefix = ' launch-prefix="taskset -c %d"' % cpu if cpu is not None else ''
+    # With gait_node ticking in sim_node's thread (tick_on_clock) the nodes' process also runs as
+    # SCHED_BATCH (chrt -b): sim_node's thread then never waits for anything within a period, and
+    # the process's other threads, which wake for its messages (roscpp's internal thread for every
+    # /clock, its network thread for the recorder's batches), must not preempt it for that: a
+    # batch thread's wake-up does not preempt; they run when it waits (holds) or its time slice
+    # ends. Measured (forward.yaml, pinned): 29.3-29.6x real time, 0.010-0.011 ms of ROS work per
+    # period, against 25.5-29.5x (0.021-0.072 ms: bimodal, by whether roscpp's /clock thread
+    # preempts) without it.
+    launch_prefix = []
+    if cpu is not None:
+        launch_prefix.append('taskset -c %d' % cpu)
+    if tick_on_clock and shutil.which('chrt') is not None:
+        launch_prefix.append('chrt -b 0')
+    prefix = ' launch-prefix="%s"' % ' '.join(launch_prefix) if launch_prefix else ''
     rsp_xml = ('  <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">\n'
                '    <param name="publish_frequency" value="100"/>\n  </node>\n') if rsp else ''
     desc = '<rosparam command="load" file="%s"/>' % robot.description if robot.description else ''
@@ -186,10 +199,10 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets
         # and /gait_node/ as the executables read them.
         nodes = """  <rosparam ns="sim_node" command="load" file="%(sim)s"/>
   <group ns="gait_node">
-    %(desc)s<rosparam command="load" file="%(gait)s"/>
+    %(desc)s<rosparam command="load" file="%(gait)s"/>%(tick)s
   </group>
   <node pkg="omni_gait" type="nodelet_host" name="%(manager)s" required="true" output="log"%(prefix)s
-        args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet"/>
+        args="sim_node=omni_gait/SimNodelet gait_node=omni_gait/GaitNodelet%(recorder)s"/>
 """
     else:
         nodes = """  <node pkg="omni_gait" type="sim_node" name="sim_node" required="true" output="log"%(prefix)s>
@@ -200,7 +213,10 @@ def write_launch(tmp, pkg, robot, scenario, gait_config, rsp, cpu=None, nodelets
   </node>
 """
     nodes = nodes % {'sim': sim_path, 'gait': gait_path, 'desc': desc + '\n    ' if desc else '',
-                     'prefix': prefix, 'manager': MANAGER}
+                     'prefix': prefix, 'manager': MANAGER,
+                     # gait_node ticks inside sim_node's publish of /clock (GaitNode::clockTick)
+                     'tick': '\n    <param name="tick_on_clock" value="1"/>' if tick_on_clock else '',
+                     'recorder': ' recorder=omni_gait/RecorderNodelet' if tick_on_clock else ''}
     xml = """<launch>
   <param name="use_sim_time" value="true"/>
   <param name="robot_description" textfile="%(urdf)s"/>
@@ -335,7 +351,10 @@ class Runner(Recorder):
                 raise RuntimeError('service %s did not come up within the start-up time' % srv)
             time.sleep(0.05)
 
-    def connect(self, timeout, alive=lambda: True):
+    def connect(self, timeout, alive=lambda: True, batch=False):
+        """Connects to the nodes. `batch` (--nodes nodelets): the per-tick records come in batches
+        from omni_gait/RecorderNodelet in the nodes' process (on_record) instead of one TCP message
+        per topic and tick."""
         import rospy
         from geometry_msgs.msg import Twist
         from nav_msgs.msg import Odometry
@@ -356,22 +375,29 @@ class Runner(Recorder):
             # queue_size None: synchronous publishing, the data is in the socket when publish()
             # returns (the command barrier below relies on it).
             self.cmd_pub = rospy.Publisher('/cmd_vel', Twist, queue_size=None, tcp_nodelay=True)
-        self.gt_sub = rospy.Subscriber('/sim_node/ground_truth', Odometry, self.on_gt, queue_size=None,
-                                       tcp_nodelay=True)
         self.fallen_sub = rospy.Subscriber('/sim_node/fallen', Bool, self.on_fallen, queue_size=None)
-        from std_msgs.msg import String
-        self.reason_sub = rospy.Subscriber('/sim_node/fall_reason', String, self.on_fall_reason, queue_size=None)
         from omni_gait.msg import GaitState
         # The joint states, gait states and targets stay serialized while the run goes (decoded by
         # decode() after it): the runner's threads spend no time on decoding while the nodes run.
         self.GaitState, self.RawJointState = GaitState, raw_class(JointState)
         self.decoded = False
         self.holds = []   # start()
-        self.js_sub = rospy.Subscriber('/joint_states', self.RawJointState, self.on_joint_states, queue_size=None)
-        self.state_sub = rospy.Subscriber('/gait_node/state', raw_class(GaitState), self.on_state, queue_size=None,
-                                          tcp_nodelay=True)
-        self.tgt_sub = rospy.Subscriber('/joint_targets', self.RawJointState, self.on_targets, queue_size=None,
-                                        tcp_nodelay=True)
+        if batch:
+            from omni_gait.msg import RunRecord
+            self.rec_sub = rospy.Subscriber('/recorder/record', RunRecord, self.on_record, queue_size=None,
+                                            tcp_nodelay=True)
+            subs = (self.rec_sub,)
+        else:
+            from std_msgs.msg import String
+            self.reason_sub = rospy.Subscriber('/sim_node/fall_reason', String, self.on_fall_reason, queue_size=None)
+            self.gt_sub = rospy.Subscriber('/sim_node/ground_truth', Odometry, self.on_gt, queue_size=None,
+                                           tcp_nodelay=True)
+            self.js_sub = rospy.Subscriber('/joint_states', self.RawJointState, self.on_joint_states, queue_size=None)
+            self.state_sub = rospy.Subscriber('/gait_node/state', raw_class(GaitState), self.on_state,
+                                              queue_size=None, tcp_nodelay=True)
+            self.tgt_sub = rospy.Subscriber('/joint_targets', self.RawJointState, self.on_targets, queue_size=None,
+                                            tcp_nodelay=True)
+            subs = (self.gt_sub, self.state_sub, self.tgt_sub)
         end = time.time() + timeout
         for srv in ('/sim_node/push', '/sim_node/hold', '/gait_node/walk_in_place'):
             self.wait_service(srv, end, alive)
@@ -383,9 +409,8 @@ class Runner(Recorder):
         while time.time() < end:
             if not alive():
                 raise NodeDied()
-            if (self.cmd_pub.get_num_connections() >= 1 and self.gt_sub.get_num_connections() >= 1 and
-                    self.state_sub.get_num_connections() >= 1 and
-                    self.tgt_sub.get_num_connections() >= 1 and self.gait_connected()):
+            if (self.cmd_pub.get_num_connections() >= 1 and all(x.get_num_connections() >= 1 for x in subs) and
+                    self.gait_connected()):
                 break
             time.sleep(0.01)
         else:
@@ -478,15 +503,66 @@ class Runner(Recorder):
 
     # ---- callbacks
     def on_gt(self, m):
-        k = int(round(m.header.stamp.to_sec() / DT))
-        yaw, tilt = quat_yaw_tilt(m.pose.pose.orientation)
         p = m.pose.pose.position
+        self._ground_truth(m.header.stamp, p.x, p.y, p.z, m.pose.pose.orientation)
+
+    def _ground_truth(self, stamp, x, y, z, q):
+        k = int(round(stamp.to_sec() / DT))
+        yaw, tilt = quat_yaw_tilt(q)
         with self.lock:
-            self.gt[k] = (p.x, p.y, p.z, yaw, tilt)
+            self.gt[k] = (x, y, z, yaw, tilt)
             if k >= 1 and self.fall_k is None and 1 in self.gt:
-                if tilt > self.fall_tilt or p.z < self.fall_height_ratio * self.gt[1][2]:
+                if tilt > self.fall_tilt or z < self.fall_height_ratio * self.gt[1][2]:
                     self.fall_k = k
                     self.fall_reason = 'tilt' if tilt > self.fall_tilt else 'height'
+
+    def on_record(self, m):
+        """A batch of omni_gait/RunRecord (connect(batch=True)): each series as its per-tick callback
+        above would have taken it (on_gt, on_fall_reason, on_state, on_joint_states, on_targets, in
+        the order the nodes published them), then sim_node's hold, if the batch ends at one."""
+        from geometry_msgs.msg import Quaternion
+        pose = m.gt_pose
+        for i, stamp in enumerate(m.gt_stamp):
+            x, y, z, qx, qy, qz, qw = pose[7 * i:7 * i + 7]
+            self._ground_truth(stamp, x, y, z, Quaternion(qx, qy, qz, qw))
+        for reason in m.fall_reason:
+            self._fall_reason(reason)
+        with self.lock:
+            if not self.decoded:
+                for stamp, tau, motion in zip(m.state_stamp, m.state_tau, m.state_motion):
+                    self.states[int(round(stamp.to_sec() / DT))] = (tau, motion)
+                n = len(m.measured_names)
+                for i, stamp in enumerate(m.measured_stamp):
+                    self.measured[int(round(stamp.to_sec() / DT))] = self._legs(
+                        m.measured_names, m.measured_position[n * i:n * i + n])
+        n = len(m.target_names)
+        k = None
+        for i, stamp in enumerate(m.target_stamp):
+            if self.done.is_set():
+                return
+            k = int(round(stamp.to_sec() / DT))
+            with self.lock:
+                fall_k = self.fall_k
+            if k >= self.K or (fall_k is not None and k >= fall_k):
+                self.done.set()
+                return
+            self.relayed.append(k)
+            self.targets[k] = self._legs(m.target_names, m.target_position[n * i:n * i + n])
+        try:
+            if m.holding and not self.done.is_set():
+                self.held(m.holding)
+            if k is not None:
+                self.progress(k)
+        except Exception as e:  # a service died: the run is over
+            self.fail('tick %d: %s' % (m.holding or k or 0, e))
+
+    def held(self, k):
+        """sim_node stands at tick k (one of self.holds) until hold_next: what is due there."""
+        for i in self.push_at.get(k, []):
+            self.do_push(i, k)
+        if k + 1 in self.cmd_at:
+            self.send_command(self.cmd_at[k + 1])
+        self.hold_next(k)
 
     def on_state(self, m):   # serialized: decode()
         b = bytes(m._buff)
@@ -494,8 +570,8 @@ class Runner(Recorder):
             if not self.decoded:
                 self.states[raw_tick(b)] = b
 
-    def _legs(self, m):
-        return {n: q for n, q in zip(m.name, m.position) if n in self.leg_joints}
+    def _legs(self, names, positions):
+        return {n: q for n, q in zip(names, positions) if n in self.leg_joints}
 
     def on_joint_states(self, m):   # serialized: decode()
         b = bytes(m._buff)
@@ -512,7 +588,8 @@ class Runner(Recorder):
             for d in (self.targets, self.measured):
                 for k, b in d.items():
                     if isinstance(b, bytes):
-                        d[k] = self._legs(self.JointState().deserialize(b))
+                        m = self.JointState().deserialize(b)
+                        d[k] = self._legs(m.name, m.position)
             for k, b in self.states.items():
                 if isinstance(b, bytes):
                     m = self.GaitState().deserialize(b)
@@ -523,10 +600,13 @@ class Runner(Recorder):
             self.fallen_msgs.append(bool(m.data))
 
     def on_fall_reason(self, m):
+        self._fall_reason(m.data)
+
+    def _fall_reason(self, reason):
         # A physics blow-up is a fall that the ground truth does not show (the simulator stands
         # the robot up again): it falls at the last tick seen.
         with self.lock:
-            if m.data == 'physics blow-up' and self.fall_k is None and self.gt:
+            if reason == 'physics blow-up' and self.fall_k is None and self.gt:
                 self.fall_k = max(self.gt)
                 self.fall_reason = m.data
 
@@ -543,11 +623,7 @@ class Runner(Recorder):
             self.relayed.append(k)
             self.targets[k] = bytes(m._buff)
             if k in self.holds:   # sim_node stands at tick k until hold_next
-                for i in self.push_at.get(k, []):
-                    self.do_push(i, k)
-                if k + 1 in self.cmd_at:
-                    self.send_command(self.cmd_at[k + 1])
-                self.hold_next(k)
+                self.held(k)
             self.progress(k)
         except Exception as e:  # a service died: the run is over
             self.fail('tick %d: %s' % (k, e))
@@ -605,6 +681,9 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
     cpu_lock = None
     ok = False
     log = os.path.join(tmp, 'roslaunch.log')
+    # --nodes nodelets: gait_node ticks in sim_node's thread (~tick_on_clock) and the records come
+    # from omni_gait/RecorderNodelet beside them (not with --attach: nodes started elsewhere).
+    recorder = args.nodes == 'nodelets' and not args.attach
     try:
         if not args.attach:
             port = free_port()
@@ -615,7 +694,8 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
             env.pop('ROS_NAMESPACE', None)
             os.environ.update({k: env[k] for k in ('ROS_MASTER_URI', 'ROS_LOG_DIR', 'ROS_HOSTNAME')})
             cpu, cpu_lock = claim_cpu(args.cpu, rsp=args.rsp, nodes=args.nodes)
-            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes == 'nodelets')
+            lf = write_launch(tmp, pkg, robot, s, gait_config, args.rsp, cpu, nodelets=args.nodes != 'separate',
+                              tick_on_clock=recorder)
             with open(log, 'w') as out:
                 launch = subprocess.Popen(['roslaunch', '-p', str(port), '--screen', lf],
                                           stdout=out, stderr=subprocess.STDOUT, env=env, start_new_session=True)
@@ -634,7 +714,7 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
         t0 = time.time()
         r = Runner(s, fall[0], fall[1], args.quiet, robot.leg_joints())
         alive = (lambda: launch.poll() is None) if launch is not None else (lambda: True)
-        r.connect(timeout=60.0, alive=alive)
+        r.connect(timeout=60.0, alive=alive, batch=recorder)
         if args.bag:
             bag = start_bag(args.bag, tmp, alive)
         r.start()

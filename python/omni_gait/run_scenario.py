@@ -3,7 +3,7 @@
     rosrun omni_gait run_scenario FILE.yaml [--report PATH] [--config GAIT.yaml] [--urdf ROBOT.urdf]
                                             [--robot ROBOT.yaml] [--servo-config SERVO.yaml] [--quiet]
                                             [--keep-logs] [--attach] [--rsp] [--in-process] [--no-check] [--bag FILE]
-                                            [--feedback FEEDBACK.yaml] [--reference REFERENCE.yaml] [--nodes nodelets|separate]
+                                            [--feedback FEEDBACK.yaml] [--reference REFERENCE.yaml] [--nodes nodelets|nodelets-threaded|separate]
                                             [--cpu auto|off|N]
 
 Starts its own ROS master on a free port (parallel runs do not collide), sim_node (lock-step, as
@@ -64,10 +64,12 @@ def main(argv):
                     'or off; default $OMNI_GAIT_CPU, else auto. Lock-step is faster with both on one CPU (thread '
                     'wake-ups stay local; not for two processes with robot_state_publisher, which then wakes on '
                     'that CPU too); the report is the same')
-    ap.add_argument('--nodes', choices=('nodelets', 'separate'), default='nodelets',
+    ap.add_argument('--nodes', choices=('nodelets', 'nodelets-threaded', 'separate'), default='nodelets',
                     help='ROS backend: sim_node and gait_node as nodelets in one process (nodelets, the default: '
                     'omni_gait/SimNodelet and omni_gait/GaitNodelet in nodelet_host, their messages to each '
-                    'other skip the network) or as the two executables (separate); the report is the same')
+                    'other skip the network, and gait_node ticks in sim_node\'s thread, ~tick_on_clock; '
+                    'nodelets-threaded: the same with gait_node\'s control and publisher threads) or as the two '
+                    'executables (separate); the report is the same')
     ap.add_argument('--in-process', action='store_true',
                     help='run the scenario in walk_probe (engine and simulator core in one process, no ROS '
                     'nodes): same schedule, same report, for fast searches')

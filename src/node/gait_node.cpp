@@ -8,6 +8,7 @@
 #include <time.h>
 
 #include <boost/bind/bind.hpp>
+#include <boost/make_shared.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -195,18 +196,35 @@ bool GaitNode::init(std::string* error) {
   screen_max_ratio_ = params_.node.max_command_ratio;
   period_ = ros::Duration(1.0 / params_.node.rate);
   sim_time_ = ros::Time::isSimTime();
+  tick_on_clock_ = params_.node.tick_on_clock != 0;
+  if (tick_on_clock_ && !sim_time_) {
+    *error = "invalid parameter ~tick_on_clock: 1 needs simulated time (use_sim_time true); on wall time the "
+             "control thread ticks";
+    return false;
+  }
 
-  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_targets", 10);
-  state_pub_ = pnh_.advertise<omni_gait::GaitState>("state", 10);
-  odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", 10);
+  // 100 messages of queue per subscriber connection (1 s at 100 Hz), as sim_node's per-period
+  // topics: lock-stepped many times faster than real time, with ~tick_on_clock in the simulator's
+  // thread that never waits, roscpp's network thread may get the CPU only every few milliseconds,
+  // and a TCP subscriber (rosbag record) must not lose ticks meanwhile.
+  constexpr std::uint32_t kTickQueue = 100;
+  joint_pub_ = nh_.advertise<sensor_msgs::JointState>("joint_targets", kTickQueue);
+  state_pub_ = pnh_.advertise<omni_gait::GaitState>("state", kTickQueue);
+  odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", kTickQueue);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &GaitNode::cmdCallback, this,
                            ros::TransportHints().tcpNoDelay());
-  js_sub_ = nh_.subscribe("joint_states", 1, &GaitNode::jointStatesCallback, this,
-                          ros::TransportHints().tcpNoDelay());
+  {
+    ros::SubscribeOptions ops = ros::SubscribeOptions::create<sensor_msgs::JointState>(
+        "joint_states", 1, boost::bind(&GaitNode::jointStatesCallback, this, boost::placeholders::_1), ros::VoidPtr(),
+        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : nh_.getCallbackQueue());
+    ops.transport_hints = ros::TransportHints().tcpNoDelay();
+    js_sub_ = nh_.subscribe(ops);
+  }
   updateImuSubscription(params_.feedback.enabled);
   if (sim_time_) {
     ros::SubscribeOptions ops = ros::SubscribeOptions::create<rosgraph_msgs::Clock>(
-        "/clock", 10, boost::bind(&GaitNode::clockCallback, this, boost::placeholders::_1), ros::VoidPtr(), &clock_queue_);
+        "/clock", 10, boost::bind(&GaitNode::clockCallback, this, boost::placeholders::_1), ros::VoidPtr(),
+        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : &clock_queue_);
     ops.transport_hints = ros::TransportHints().tcpNoDelay();
     clock_sub_ = nh_.subscribe(ops);
   }
@@ -218,7 +236,9 @@ bool GaitNode::init(std::string* error) {
   int arm_joints = static_cast<int>(layout_.slots.size()) - 2 * LegJoints::kSize;
   ROS_INFO("gait_node: robot '%s', %d leg and %d arm joints, thigh %.4f m, shank %.4f m, %.1f Hz on %s",
            robot_.name.c_str(), 2 * LegJoints::kSize, arm_joints, robot_.geometry.thigh,
-           robot_.geometry.shank, params_.node.rate, sim_time_ ? "simulated time (/clock)" : "wall time");
+           robot_.geometry.shank, params_.node.rate,
+           tick_on_clock_ ? "simulated time (/clock), ticking in its thread (~tick_on_clock)"
+                          : sim_time_ ? "simulated time (/clock)" : "wall time");
   return true;
 }
 
@@ -233,12 +253,24 @@ void GaitNode::run() {
 
 void GaitNode::start() {
   param_thread_ = std::thread(&GaitNode::paramLoop, this);
+  if (tick_on_clock_) {  // clockCallback() ticks and publishes
+    ROS_INFO("gait_node: use_sim_time, ~tick_on_clock: ticking in the thread of /clock, waiting for the first message");
+    return;
+  }
   publish_thread_ = std::thread(&GaitNode::publishLoop, this);  // before the first tick
   control_thread_ = std::thread(&GaitNode::controlLoop, this);
 }
 
 void GaitNode::stop() {
   stop_ = true;
+  if (tick_on_clock_) {
+    // Unsubscribing waits for a callback that runs (roscpp holds the subscription's callback
+    // mutex while it calls one): after this no tick runs.
+    clock_sub_.shutdown();
+    js_sub_.shutdown();
+    std::lock_guard<std::mutex> lock(imu_sub_mutex_);
+    imu_sub_.shutdown();
+  }
   if (control_thread_.joinable()) control_thread_.join();
   stopPublishing();
   if (param_thread_.joinable()) param_thread_.join();
@@ -295,8 +327,14 @@ void GaitNode::imuCallback(const sensor_msgs::Imu::ConstPtr& msg) {
 }
 
 void GaitNode::updateImuSubscription(bool enabled) {
+  std::lock_guard<std::mutex> lock(imu_sub_mutex_);
+  if (stop_) return;
   if (enabled && !imu_sub_) {
-    imu_sub_ = nh_.subscribe("imu", 1, &GaitNode::imuCallback, this, ros::TransportHints().tcpNoDelay());
+    ros::SubscribeOptions ops = ros::SubscribeOptions::create<sensor_msgs::Imu>(
+        "imu", 1, boost::bind(&GaitNode::imuCallback, this, boost::placeholders::_1), ros::VoidPtr(),
+        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : nh_.getCallbackQueue());
+    ops.transport_hints = ros::TransportHints().tcpNoDelay();
+    imu_sub_ = nh_.subscribe(ops);
     ROS_INFO("gait_node: balance feedback on (~feedback/enabled): subscribed to %s", imu_sub_.getTopic().c_str());
   } else if (!enabled && imu_sub_) {
     ROS_INFO("gait_node: balance feedback off (~feedback/enabled false): unsubscribed from %s; the corrections "
@@ -483,6 +521,33 @@ void GaitNode::clockCallback(const rosgraph_msgs::Clock::ConstPtr& msg) {
   latest_clock_ = msg->clock;  // may go back when the simulation restarts
   clock_last_ns_.store(static_cast<std::int64_t>(msg->clock.toNSec()), std::memory_order_relaxed);
   clock_last_wall_ns_.store(static_cast<std::int64_t>(ros::WallTime::now().toNSec()), std::memory_order_relaxed);
+  if (tick_on_clock_) clockTick(msg->clock);
+}
+
+void GaitNode::clockTick(const ros::Time& clock) {
+  // controlLoop()'s schedule, one /clock message at a time: the first tick at the first clock
+  // after 0 (waitUntil(ros::Time(0, 1))), then one whenever the clock reaches the next tick's
+  // time, or went back behind the last tick (a simulation restart).
+  if (stop_) return;
+  if (!started_) {
+    if (clock.isZero()) return;
+    startFromMeasured(clock, false);
+    clock_last_ = clock - period_;
+    clock_next_ = clock;
+  }
+  if (!(clock >= clock_next_ || clock + period_ * 2.0 < clock_next_)) return;
+  const ros::Time now = clock;
+  double dt = (now - clock_last_).toSec();
+  if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset)
+    dt = 0.0;
+    clock_next_ = now;
+    odometry_.reset();
+  }
+  tick(now, dt);
+  clock_last_ = now;
+  clock_next_ += period_;
+  if (clock_next_ <= now) clock_next_ = now + period_;
+  publishPending(false);
 }
 
 void GaitNode::jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg) {
@@ -504,7 +569,7 @@ void GaitNode::jointStatesCallback(const sensor_msgs::JointState::ConstPtr& msg)
   js_complete_ = true;
 }
 
-void GaitNode::startFromMeasured(const ros::Time& now) {
+void GaitNode::startFromMeasured(const ros::Time& now, bool can_wait) {
   const NodeSettings& ns = params_.node;  // startup settings: not changed after init
   if (!(ns.start_blend_time > 0.0)) {
     started_ = true;
@@ -525,6 +590,7 @@ void GaitNode::startFromMeasured(const ros::Time& now) {
     }
     const ros::WallTime t = ros::WallTime::now();
     if (connected.isZero() && js_sub_.getNumPublishers() > 0) connected = t;
+    if (!can_wait) break;
     if (connected.isZero() ? (t - t0).toSec() > 0.5 : (t - connected).toSec() > ns.joint_states_timeout) break;
     if (sim_time_) clock_queue_.callAvailable(ros::WallDuration(0.005));
     else ros::WallDuration(0.005).sleep();
@@ -542,6 +608,9 @@ void GaitNode::startFromMeasured(const ros::Time& now) {
     else if (connected.isZero())
       ROS_WARN("gait_node: no publisher of %s: starting from the halt pose without a blend (the measured "
                "joints are unknown)", js_sub_.getTopic().c_str());
+    else if (!can_wait)
+      ROS_WARN("gait_node: no %s message before the first /clock (~tick_on_clock): starting from the halt pose "
+               "without a blend", js_sub_.getTopic().c_str());
     else
       ROS_WARN("gait_node: no %s message within %.1f s: starting from the halt pose without a blend",
                js_sub_.getTopic().c_str(), ns.joint_states_timeout);
@@ -743,48 +812,49 @@ void GaitNode::publishLoop() {
   // the scheduling class of roscpp's own threads, which it inherits from main (SCHED_FIFO at
   // ~realtime_priority - 1 when that is set), so that under a real-time setup the targets do not
   // wait behind ordinary processes; the control thread never waits for it in any case.
-  std::uint64_t reported = 0;
-  ros::WallTime last_warning;
-  // Says how many ticks were not published (outbox_ full), at most once a period, and at the end.
-  auto report = [&](bool final) {
-    const std::uint64_t lost = unpublished_.load(std::memory_order_relaxed);
-    if (lost == reported) return;
-    const ros::WallTime t = ros::WallTime::now();
-    if (!final && !last_warning.isZero() && (t - last_warning).toSec() < kUnpublishedWarningPeriod) return;
-    ROS_WARN("gait_node: the publisher thread fell behind the control thread: the joint_targets, ~state and ~odom "
-             "of %llu more tick(s) were not published (%llu so far; the hand-off holds %zu ticks)",
-             static_cast<unsigned long long>(lost - reported), static_cast<unsigned long long>(lost),
-             outbox_->capacity());
-    reported = lost;
-    last_warning = t;
-  };
-  bool limits_said[2] = {false, false};
-  // Says once per leg when the position limits first held it in leg space (the engine moves the
-  // leg from its halt pose only as far as its joints' limits allow, instead of clamping a joint).
-  auto limits = [&]() {
-    for (int s = 0; s < 2; ++s) {
-      if (limits_said[s] || position_limited_[s].load(std::memory_order_relaxed) == 0) continue;
-      ROS_WARN("gait_node: the %s leg reaches its joints' position limits (robot_description): the gait holds it "
-               "within them in leg space, moving it from the halt pose only as far as they allow (a smaller step "
-               "or a halt pose further from the limits walks the full pattern)",
-               s == 0 ? "right" : "left");
-      limits_said[s] = true;
-    }
-  };
   for (;;) {
     // The flag first: whatever the control thread pushed before it ended is published below.
     const bool stopping = publish_stop_.load(std::memory_order_acquire);
-    while (TickMessages* m = outbox_->front()) {
-      joint_pub_.publish(m->joints);  // tick order; each slot once
-      state_pub_.publish(m->state);
-      odom_pub_.publish(m->odom);
-      outbox_->pop();
-      report(false);  // here too: a publisher thread that falls behind may never see outbox_ empty
-    }
-    report(stopping);
-    limits();
+    publishPending(stopping);
     if (stopping) return;
     outbox_wakeup_.wait(kPublishPoll);  // rung by every tick; the time-out only bounds a stop's wait
+  }
+}
+
+void GaitNode::publishPending(bool final) {
+  // Says how many ticks were not published (outbox_ full), at most once a period, and at the end.
+  auto report = [&](bool last) {
+    const std::uint64_t lost = unpublished_.load(std::memory_order_relaxed);
+    if (lost == unpublished_reported_) return;
+    const ros::WallTime t = ros::WallTime::now();
+    if (!last && !unpublished_warned_.isZero() && (t - unpublished_warned_).toSec() < kUnpublishedWarningPeriod)
+      return;
+    ROS_WARN("gait_node: the publisher thread fell behind the control thread: the joint_targets, ~state and ~odom "
+             "of %llu more tick(s) were not published (%llu so far; the hand-off holds %zu ticks)",
+             static_cast<unsigned long long>(lost - unpublished_reported_), static_cast<unsigned long long>(lost),
+             outbox_->capacity());
+    unpublished_reported_ = lost;
+    unpublished_warned_ = t;
+  };
+  while (TickMessages* m = outbox_->front()) {
+    // Tick order; each slot once. As shared messages: a subscriber in this process (a nodelet)
+    // gets this copy itself, without serialization; others get it serialized as before.
+    joint_pub_.publish(boost::make_shared<sensor_msgs::JointState>(m->joints));
+    state_pub_.publish(boost::make_shared<omni_gait::GaitState>(m->state));
+    odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(m->odom));
+    outbox_->pop();
+    report(false);  // here too: a publisher thread that falls behind may never see outbox_ empty
+  }
+  report(final);
+  // Says once per leg when the position limits first held it in leg space (the engine moves the
+  // leg from its halt pose only as far as its joints' limits allow, instead of clamping a joint).
+  for (int s = 0; s < 2; ++s) {
+    if (limits_said_[s] || position_limited_[s].load(std::memory_order_relaxed) == 0) continue;
+    ROS_WARN("gait_node: the %s leg reaches its joints' position limits (robot_description): the gait holds it "
+             "within them in leg space, moving it from the halt pose only as far as they allow (a smaller step "
+             "or a halt pose further from the limits walks the full pattern)",
+             s == 0 ? "right" : "left");
+    limits_said_[s] = true;
   }
 }
 

@@ -27,6 +27,18 @@
 // thread stalled for a second), the tick's messages are counted, not published, and the
 // publisher thread says how many (at most once a second).
 //
+// ~tick_on_clock (simulated time, off by default): the tick runs in the thread that delivers
+// /clock instead of the control thread, and that thread publishes the tick's messages right
+// after it (no control or publisher thread). /clock, joint_states and imu are subscribed through
+// an InlineCallbackQueue (inline_queue.h), so next to omni_gait/SimNodelet in one nodelet process
+// each callback runs inside the simulator's publish(): the simulator publishes a period's
+// joint_states and imu, then /clock, and by the time its publish of /clock returns the tick has
+// run and its joint_targets wait in the simulator's queue: a lock-step period without a thread
+// hand-off. The same ticks, messages and stamps as the control thread's (clockTick() follows
+// controlLoop()'s schedule); the tick itself is the same function, still without logging,
+// locking or allocating; what the publisher thread would do after it happens in the simulator's
+// thread, which is not real-time anyway. Not for a robot: refused without use_sim_time.
+//
 // Balance feedback (feedback.h, off by default): while ~feedback/enabled is true the node
 // subscribes to `imu` (sensor_msgs/Imu; the parameter thread subscribes and unsubscribes when it
 // changes), hands each sample to the tick through a RealtimeBuffer, and the tick runs
@@ -52,6 +64,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "node/inline_queue.h"
 #include "node/node_params.h"
 #include "node/odometry.h"
 #include "node/realtime_buffer.h"
@@ -114,8 +127,16 @@ class GaitNode {
   };
 
   void controlLoop();
+  /// ~tick_on_clock: controlLoop()'s schedule, one /clock message at a time (from clockCallback,
+  /// in the thread that delivers /clock): the start, then tick() when the clock reached the next
+  /// tick's time, then publishPending().
+  void clockTick(const ros::Time& clock);
   /// The publisher thread (not real-time): publishes the ticks' messages until stopPublishing().
   void publishLoop();
+  /// Publishes every tick's messages in outbox_, in order (zero-copy: a subscriber in this
+  /// process gets the message itself), and says what publishLoop() says: the publisher thread,
+  /// or with ~tick_on_clock the thread that ran the tick.
+  void publishPending(bool final);
   /// After the control thread has ended: publishes what is left and joins the publisher thread.
   void stopPublishing();
   bool waitUntil(const ros::Time& deadline, ros::Time* now);
@@ -135,7 +156,9 @@ class GaitNode {
   void updateImuSubscription(bool enabled);
   /// Before the first tick (control thread, not real-time): waits for joint_states and starts
   /// the blend from the measured joints, or says why the node starts from the halt pose.
-  void startFromMeasured(const ros::Time& now);
+  /// With `can_wait` false (~tick_on_clock: the simulator's thread, which must not wait for its
+  /// own messages) only what has arrived counts.
+  void startFromMeasured(const ros::Time& now, bool can_wait = true);
   /// Parameter thread: joint_targets without subscribers, /clock and joint_states silent.
   void watchSurroundings();
 
@@ -150,13 +173,17 @@ class GaitNode {
 
   ros::Publisher joint_pub_, state_pub_, odom_pub_;
   ros::Subscriber cmd_sub_, clock_sub_, js_sub_, imu_sub_;  // imu_sub_: init and parameter thread
+  std::mutex imu_sub_mutex_;  // imu_sub_ between the parameter thread and stop()
   ros::ServiceServer walk_srv_, save_reference_srv_;
   // ~save_feedback_reference: 0 idle, 1 asked (service), 2 copied (control thread).
   std::atomic<int> reference_request_{0};
   LimitCycleReference reference_copy_{};  // written by the control thread between 1 and 2
   std::mutex save_reference_mutex_;       // one save at a time (a nodelet manager may call in parallel)
   ros::CallbackQueue clock_queue_;  // /clock, served by the control thread itself
-  ros::Time latest_clock_{};        // control thread only
+  ros::Time latest_clock_{};        // control thread only (~tick_on_clock: the /clock thread)
+  bool tick_on_clock_ = false;      // ~tick_on_clock, fixed after init
+  InlineCallbackQueue inline_queue_;  // ~tick_on_clock: /clock, joint_states and imu
+  ros::Time clock_last_{}, clock_next_{};  // ~tick_on_clock: clockTick()'s schedule
 
   // Control thread -> tick data.
   RealtimeBuffer<Live> live_buffer_;
@@ -207,6 +234,10 @@ class GaitNode {
   // line when the URDF's position limits first act (GaitEngine::positionLimitedTicks).
   std::atomic<std::uint64_t> position_limited_[2] = {{0}, {0}};
   std::atomic<bool> publish_stop_{false};            // set after the control thread has ended
+  // publishPending()'s reports (the publisher thread, or ~tick_on_clock the /clock thread).
+  std::uint64_t unpublished_reported_ = 0;
+  ros::WallTime unpublished_warned_;
+  bool limits_said_[2] = {false, false};
 
   std::thread control_thread_, param_thread_, publish_thread_;
   std::atomic<bool> stop_{false};

@@ -39,6 +39,9 @@ struct NodeSettings {
   std::string odom_frame = "odom";       ///< ~odom_frame
   std::string base_frame = "base_link";  ///< ~base_frame
   int realtime_priority = 0;             ///< ~realtime_priority: SCHED_FIFO priority, 0 = off
+  /// ~tick_on_clock: simulated time only; 1: each tick runs in the thread that delivers /clock
+  /// (GaitNode::clockTick), 0: in the control thread
+  int tick_on_clock = 0;
   /// ~start_blend_time: at start, the targets blend from the measured joints (joint_states) to
   /// the halt pose over at least this long [s] (longer when a joint's speed limit asks for it)
   double start_blend_time = 1.0;
@@ -129,7 +132,7 @@ struct NodeParam {
 };
 
 /// Number of entries in nodeParams().
-inline constexpr std::size_t kNumNodeParams = 17;
+inline constexpr std::size_t kNumNodeParams = 18;
 
 /// The node's parameters, in the order validation checks them.
 inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
@@ -163,6 +166,8 @@ inline const std::array<NodeParam, kNumNodeParams>& nodeParams() {
        [](S& s) { return valueAt(&s.max_joint_speed); }},
       {"realtime_priority", "1", {0.0, 99.0}, "0 = off", false, false, "SCHED_FIFO priority of the control thread (0: the default scheduler)",
        [](S& s) { return valueAt(&s.realtime_priority); }},
+      {"tick_on_clock", "1", {0.0, 1.0}, "0 = off", false, false, "use_sim_time only: 1 = each tick runs in the thread that delivers /clock and publishes there (next to omni_gait/SimNodelet in one process: in the simulator's thread, no thread hand-off); 0 = the control thread waits for /clock",
+       [](S& s) { return valueAt(&s.tick_on_clock); }},
       {"joint_names/<joint>", "", {0.0, 0.0}, "", false, false, "the URDF name of the canonical joint the key names (right_knee, left_hip_yaw, ...), as in a robot.yaml",
        [](S& s) { return valueAt(&s.joint_names); }},
       {"joint_offsets/<joint>", "rad", {-2.0 * kPi, 2.0 * kPi}, "", false, false, "the URDF angle of the canonical joint the key names at the gait's zero, as in a robot.yaml",

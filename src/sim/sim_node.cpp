@@ -1,6 +1,7 @@
 // The simulator's ROS face: see sim_node.h.
 #include "sim_node.h"
 
+#include <boost/make_shared.hpp>
 #include <chrono>
 #include <cstdio>
 #include <geometry_msgs/TransformStamped.h>
@@ -14,6 +15,7 @@
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/Bool.h>
 #include <std_msgs/String.h>
+#include <std_msgs/UInt32.h>
 #include <std_srvs/SetBool.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
@@ -82,6 +84,7 @@ class SimNode::Impl {
     odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("ground_truth", kPeriodQueue);
     fallen_pub_ = pnh_.advertise<std_msgs::Bool>("fallen", 1, true);
     fall_reason_pub_ = pnh_.advertise<std_msgs::String>("fall_reason", 1, true);
+    holding_pub_ = pnh_.advertise<std_msgs::UInt32>("holding", 10);
     // A deep queue: in lock-step the node reads it only between control periods, and a flood
     // from another publisher must not push the gait node's target of a period out of it.
     target_sub_ = nh_.subscribe("joint_targets", kTargetQueue, &Impl::onTargets, this,
@@ -194,6 +197,11 @@ class SimNode::Impl {
   /// releases it) for at most ~lockstep_timeout wall seconds, then warns and goes on.
   void waitWhileHeld() {
     const ros::WallTime start = ros::WallTime::now();
+    if (hold_tick_ == period_ && period_ > 0) {  // says where it holds (omni_gait/RecorderNodelet)
+      std_msgs::UInt32 m;
+      m.data = static_cast<std::uint32_t>(period_);
+      holding_pub_.publish(m);
+    }
     while (running() && hold_tick_ == period_) {
       if ((ros::WallTime::now() - start).toSec() > lockstep_timeout_) {
         ++lockstep_timeouts_;
@@ -321,16 +329,20 @@ class SimNode::Impl {
     return true;
   }
 
+  /// One control period's messages: joint_states, imu, ground_truth, tf, the fall flags, and
+  /// /clock last, so that a node that ticks on /clock has the period's joints and imu sample in
+  /// hand when it does (gait_node's ~tick_on_clock runs its tick inside the publish of /clock).
+  /// Published as shared messages: a subscriber in this process (a nodelet) gets the message
+  /// itself, without serialization; each period's are new ones (a subscriber may keep them).
   void publishState() {
     const SimState& s = sim_->state();
     const ros::Time t(s.time);
     clock_.clock = t;
-    clock_pub_.publish(clock_);
     joints_.header.stamp = t;
     joints_.position = s.position;
     joints_.velocity = s.velocity;
     joints_.effort = s.effort;
-    joint_pub_.publish(joints_);
+    joint_pub_.publish(boost::make_shared<sensor_msgs::JointState>(joints_));
 
     const Eigen::Quaterniond q(s.imu_orientation);  // relative to gravity (a tilted floor's tilt included)
     const Eigen::Matrix3d Rt = s.base.linear().transpose();
@@ -346,7 +358,7 @@ class SimNode::Impl {
     imu_.linear_acceleration.x = s.imu_linear_acceleration.x();
     imu_.linear_acceleration.y = s.imu_linear_acceleration.y();
     imu_.linear_acceleration.z = s.imu_linear_acceleration.z();
-    imu_pub_.publish(imu_);
+    imu_pub_.publish(boost::make_shared<sensor_msgs::Imu>(imu_));
 
     odom_.header.stamp = t;
     const Eigen::Vector3d p = s.base.translation();
@@ -359,7 +371,7 @@ class SimNode::Impl {
     odom_.twist.twist.linear.y = v.y();
     odom_.twist.twist.linear.z = v.z();
     odom_.twist.twist.angular = imu_.angular_velocity;
-    odom_pub_.publish(odom_);
+    odom_pub_.publish(boost::make_shared<nav_msgs::Odometry>(odom_));
 
     if (publish_tf_) {
       tf_.header.stamp = t;
@@ -381,6 +393,7 @@ class SimNode::Impl {
       fallen_pub_.publish(b);
       if (fallen_) ROS_WARN("sim_node: the robot has fallen (%s, t = %.3f s)", s.fall_reason, s.time);
     }
+    clock_pub_.publish(boost::make_shared<rosgraph_msgs::Clock>(clock_));
   }
 
   ros::NodeHandle nh_, pnh_;
@@ -404,7 +417,7 @@ class SimNode::Impl {
   WallThrottle blowup_log_{5.0}, lockstep_log_{5.0}, length_log_{1.0}, nonfinite_log_{1.0}, clamp_log_{1.0},
       notarget_log_{1.0};
 
-  ros::Publisher clock_pub_, joint_pub_, imu_pub_, odom_pub_, fallen_pub_, fall_reason_pub_;
+  ros::Publisher clock_pub_, joint_pub_, imu_pub_, odom_pub_, fallen_pub_, fall_reason_pub_, holding_pub_;
   ros::Subscriber target_sub_;
   ros::ServiceServer push_srv_, hold_srv_, reset_srv_, torque_srv_;
   tf2_ros::TransformBroadcaster tf_broadcaster_;

@@ -4,8 +4,9 @@
 // callbacks of its queue run between control periods, never during physics, so a lock-stepped run
 // is deterministic.
 //
-// Every control period (~control_period, default 0.01 s) of physics it publishes /clock,
-// joint_states, imu, ~ground_truth, tf world -> base_link and (on change, latched) ~fallen.
+// Every control period (~control_period, default 0.01 s) of physics it publishes joint_states,
+// imu, ~ground_truth, tf world -> base_link, (on change, latched) ~fallen and ~fall_reason, and
+// /clock last (a node that ticks on /clock has the period's sensors then).
 // ~lockstep: it then waits (~lockstep_timeout wall seconds, then warns and goes on) for a
 // joint_targets message stamped at or after the time just published (an unstamped message counts
 // as stamped now). At start it waits for a joint_targets publisher and then runs the first period
@@ -14,8 +15,8 @@
 // Holds (lock-step): ~hold (omni_gait/Hold) names a control period at which sim_node, once it has
 // that period's targets, waits until the next ~hold call before it simulates on (at most
 // ~lockstep_timeout, then it warns and goes on); with ~hold_at_start it also waits before the first
-// period. run_scenario uses them to act at exact ticks while gait_node's targets reach sim_node
-// directly.
+// period; on reaching a held period it publishes its number on ~holding (std_msgs/UInt32).
+// run_scenario uses them to act at exact ticks while gait_node's targets reach sim_node directly.
 //
 // The robot: robot_description (URDF) and ~robot_config (its robot description, robot.yaml:
 // joint_names, joint_offsets; default: the canonical joint names, no offsets), read by the robot

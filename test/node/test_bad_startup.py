@@ -137,6 +137,14 @@ class BadStartupTest(unittest.TestCase):
     def test_invalid_node_parameter(self):
         self.assert_fails('bad_rate', ['~rate', 'allowed'], urdf=GOOD_URDF, params={'rate': 0})
 
+    def test_tick_on_clock_needs_simulated_time(self):
+        # ~tick_on_clock 1 on wall time (this test's master has no use_sim_time): refused, said why;
+        # 2 is outside its range.
+        self.assert_fails('bad_tick_on_clock', ['~tick_on_clock', 'use_sim_time'], urdf=GOOD_URDF,
+                          params={'tick_on_clock': 1})
+        self.assert_fails('bad_tick_on_clock_range', ['~tick_on_clock', '2'], urdf=GOOD_URDF,
+                          params={'tick_on_clock': 2})
+
     def test_bad_joint_mapping(self):
         self.assert_fails('bad_map', ['joint_names/right_kne'], urdf=GOOD_URDF,
                           params={'joint_names': {'right_kne': 'r_knee'}})

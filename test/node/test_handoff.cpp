@@ -1,8 +1,11 @@
 // Unit tests of the tick -> publisher thread hand-off (part of test_node_units): SpscQueue keeps
 // every value once and in order, says when it is full, reuses its slots in place without
-// allocating; Wakeup wakes a waiting thread and never loses a notify.
+// allocating; Wakeup wakes a waiting thread and never loses a notify; InlineCallbackQueue runs a
+// callback at once in the caller's thread (~tick_on_clock).
 #include <gtest/gtest.h>
 #include <sensor_msgs/JointState.h>
+
+#include <boost/make_shared.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -11,9 +14,11 @@
 #include <vector>
 
 #include "../engine/alloc_counter.h"
+#include "node/inline_queue.h"
 #include "node/spsc_queue.h"
 #include "node/wakeup.h"
 
+using omni_gait::node::InlineCallbackQueue;
 using omni_gait::node::SpscQueue;
 using omni_gait::node::Wakeup;
 
@@ -162,4 +167,50 @@ TEST(Wakeup, WakesAWaiterAndKeepsEarlyNotifies) {
   EXPECT_TRUE(w.wait(10.0));
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count(), 5.0);
   ringer.join();
+}
+
+namespace {
+
+// A callback that records where and how often it ran.
+class Recording : public ros::CallbackInterface {
+ public:
+  explicit Recording(bool ready) : ready_(ready) {}
+  CallResult call() override {
+    ++calls;
+    thread = std::this_thread::get_id();
+    return Success;
+  }
+  bool ready() override { return ready_; }
+  int calls = 0;
+  std::thread::id thread;
+
+ private:
+  bool ready_;
+};
+
+}  // namespace
+
+TEST(InlineCallbackQueue, RunsEachCallbackAtOnceInTheCallersThread) {
+  InlineCallbackQueue q;
+  auto a = boost::make_shared<Recording>(true);
+  q.addCallback(a, 1);
+  EXPECT_EQ(a->calls, 1) << "called inside addCallback";
+  EXPECT_EQ(a->thread, std::this_thread::get_id());
+  q.addCallback(a, 1);
+  EXPECT_EQ(a->calls, 2) << "once per message";
+  q.removeByID(1);  // nothing queued: no effect
+  EXPECT_EQ(a->calls, 2);
+  // From another thread: it runs there (a nodelet's publisher thread, roscpp's network thread).
+  std::thread::id other;
+  std::thread t([&] {
+    other = std::this_thread::get_id();
+    q.addCallback(a, 2);
+  });
+  t.join();
+  EXPECT_EQ(a->calls, 3);
+  EXPECT_EQ(a->thread, other);
+  // Not ready (a subscription whose tracked object is gone): dropped, not called.
+  auto b = boost::make_shared<Recording>(false);
+  q.addCallback(b, 3);
+  EXPECT_EQ(b->calls, 0);
 }

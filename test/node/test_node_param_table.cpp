@@ -84,7 +84,7 @@ TEST(NodeParamTable, EveryKeyOnceAndNoneOfTheEnginesOrTheFeedbacks) {
   const std::vector<std::string> expected{"rate", "max_velocity", "cmd_timeout", "max_command_ratio", "odom_frame",
                                           "base_frame", "start_blend_time", "start_blend_tolerance",
                                           "joint_states_timeout", "max_joint_speed", "realtime_priority",
-                                          "joint_names", "joint_offsets", "feedback_reference",
+                                          "tick_on_clock", "joint_names", "joint_offsets", "feedback_reference",
                                           "feedback_reference_save"};
   EXPECT_EQ(keys, expected);
 }
@@ -106,6 +106,7 @@ TEST(NodeParamTable, EveryDefaultIsValidAndInsideItsRange) {
   EXPECT_EQ(defaults.odom_frame, "odom");
   EXPECT_EQ(defaults.base_frame, "base_link");
   EXPECT_EQ(defaults.realtime_priority, 0);
+  EXPECT_EQ(defaults.tick_on_clock, 0);
   EXPECT_EQ(defaults.start_blend_time, 1.0);
   EXPECT_EQ(defaults.start_blend_tolerance, 0.05);
   EXPECT_EQ(defaults.joint_states_timeout, 2.0);
@@ -179,7 +180,7 @@ TEST(NodeParamTable, EachBoundIsRefusedJustOutsideAndAcceptedJustInside) {
       ++bounds;
     }
   }
-  EXPECT_EQ(bounds, 2 * 12 - 1);  // 12 numeric entries, max_command_ratio has no upper bound to reach
+  EXPECT_EQ(bounds, 2 * 13 - 1);  // 13 numeric entries, max_command_ratio has no upper bound to reach
 }
 
 TEST(NodeParamTable, ErrorLinesAreTheOnesOfBefore) {

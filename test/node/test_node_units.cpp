@@ -191,6 +191,7 @@ TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
       {"max_command_ratio", [](XmlRpc::XmlRpcValue& v) { v = 2.0; }},
       {"max_joint_speed", [](XmlRpc::XmlRpcValue& v) { v = 8.0; }},
       {"realtime_priority", [](XmlRpc::XmlRpcValue& v) { v = 0; }},
+      {"tick_on_clock", [](XmlRpc::XmlRpcValue& v) { v = 1; }},
       {"odom_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("odom"); }},
       {"base_frame", [](XmlRpc::XmlRpcValue& v) { v = std::string("base_link"); }},
       {"feedback_reference", [](XmlRpc::XmlRpcValue& v) { v = std::string("/tmp/reference.yaml"); }},

@@ -1,0 +1,33 @@
+// A roscpp callback queue that runs each callback at once, in the thread that delivers the
+// message, instead of queueing it for another thread to call.
+//
+// For a subscriber in the same process as its publisher (two nodelets in one manager): roscpp
+// hands an intra-process message to the subscription in the publisher's own thread
+// (Publication::publish -> IntraProcessSubscriberLink -> Subscription::handleMessage ->
+// CallbackQueueInterface::addCallback), so with this queue the callback runs inside the
+// publisher's publish() call: no thread wake-up, no hand-off. For a subscriber fed over TCP it
+// runs in roscpp's network thread. Only for short callbacks that take no lock the publisher could
+// hold: roscpp calls addCallback() with the subscription's callback mutex held, so a callback must
+// not shut down its own subscriber, and the publisher waits for it.
+#pragma once
+
+#include <ros/callback_queue_interface.h>
+
+#include <cstdint>
+
+namespace omni_gait {
+namespace node {
+
+class InlineCallbackQueue : public ros::CallbackQueueInterface {
+ public:
+  /// Calls `callback` now (a subscription's queue: one message per call; TryAgain, which a
+  /// subscription answers only for a tracked object that is gone, drops it).
+  void addCallback(const ros::CallbackInterfacePtr& callback, uint64_t /*owner_id*/) override {
+    if (callback->ready()) callback->call();
+  }
+  /// Nothing is ever queued.
+  void removeByID(uint64_t /*owner_id*/) override {}
+};
+
+}  // namespace node
+}  // namespace omni_gait
