@@ -15,6 +15,13 @@ never fires. The same scenario therefore gives the same gait ticks and the same 
 is identical from run to run except the wall-clock figures. (Before, every tick's targets went
 through the runner, which relayed them to sim_node: the same reports, about 12 % slower.)
 
+Recording (--nodes nodelets, the default): gait_node ticks inside sim_node's publish of /clock
+(~tick_on_clock), and omni_gait/RecorderNodelet in the same process copies each tick's ground truth,
+gait state, measured joints and targets out of the messages there and sends them to the runner as
+one omni_gait/RunRecord per 50 ticks, per fall reason and per hold (on_record): every record of a
+tick before sim_node's hold at it, no per-tick message over TCP. --nodes nodelets-threaded and
+separate: the runner subscribes to the four topics and gets one message per topic and tick.
+
 Open loop: the ground truth goes into the report only, never to the gait.
 """
 import math
@@ -119,12 +126,14 @@ def claim_cpu(choice, rsp=False, nodes='nodelets', lock_dir=None):
     which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
     CPUs. (None, None): no pinning.
 
-    Why (measured on this project's 2-core VM, README "Tests and benchmarks"): in lock-step each
-    control period is a chain of wake-ups (sim_node -> gait_node's network thread -> its control
-    thread -> its publisher thread -> sim_node's network thread -> sim_node); a wake-up across the
-    two vCPUs costs about 25 us there, on one CPU 2-5 us (bench_wakeup), and forward.yaml's
-    periods take 0.14 ms less with both nodes on one CPU (14.6-15.3x real time against 11.2-12.5x;
-    as nodelets in one process 17.9-18.4x against 14.2-15.4x).
+    Why (measured on this project's 2-core VM, README "Tests and benchmarks"): in lock-step with
+    gait_node's own threads each control period is a chain of wake-ups (sim_node -> gait_node's
+    network thread -> its control thread -> its publisher thread -> sim_node's network thread ->
+    sim_node); a wake-up across the two vCPUs costs about 25 us there, on one CPU 2-5 us
+    (bench_wakeup), and forward.yaml's periods took 0.14 ms less with both nodes on one CPU
+    (14.6-15.3x real time against 11.2-12.5x; as nodelets in one process 17.9-18.4x against
+    14.2-15.4x). With gait_node ticking in sim_node's thread (--nodes nodelets) there is no such
+    chain, and pinning gains less: 29.7-30.1x against 28.6-29.3x unpinned.
     The physics, the ticks and the messages are the same, and so is the report.
 
     'off': none. 'auto': the first CPU of this process's affinity set that no other run claims, when

@@ -8,8 +8,10 @@
 
 Starts its own ROS master on a free port (parallel runs do not collide), sim_node (lock-step, as
 fast as possible, the scenario's obstacles and servo overrides), gait_node (config/nimbro_op_sim.yaml
-or --config, plus the scenario's gait_params), both as nodelets in one process (nodelet_host; with
---nodes separate the two executables), drives cmd_vel / walk_in_place
+or --config, plus the scenario's gait_params), both as nodelets in one process (nodelet_host, gait_node
+ticking in sim_node's thread, the per-tick records from omni_gait/RecorderNodelet in batches; with
+--nodes nodelets-threaded gait_node's own threads, with --nodes separate the two executables, both
+recorded per tick over TCP), drives cmd_vel / walk_in_place
 on the scenario's schedule in simulated time, applies its pushes through sim_node's ~push, records
 sim_node's ~ground_truth and ~fallen, and writes a JSON report. --attach: use the running master and
 the nodes already started (launch/demo.launch); the scenario may then not set gait_params, servo or

@@ -6,7 +6,9 @@
                                     too, and at least 80 % of -0.12 m/s); the second robot in every
                                     direction
     test_scenarios.py determinism   one scenario with command changes and a push, twice at the same
-                                    time (each run has its own master): identical reports
+                                    time (each run has its own master): identical reports; the
+                                    nodelets with gait_node ticking in sim_node's thread and with
+                                    its own threads: identical reports
     test_scenarios.py malformed     bad scenarios: exit status 2, one error line naming the field,
                                     nothing started
     test_scenarios.py backends      one scenario (command changes, a push, a stop) through ROS and
@@ -257,6 +259,37 @@ class Determinism(unittest.TestCase):
         print('final poses: %s | %s' % (rs[0]['final_pose'], rs[1]['final_pose']))
         self.assertEqual(rs[0], rs[1], 'two runs of the same scenario differ')
         self.check_bag(bag, rs[0])
+
+    def test_nodelet_modes_give_the_same_report(self):
+        """--nodes nodelets (the default: gait_node ticking inside sim_node's publish of /clock, the
+        records in batches from omni_gait/RecorderNodelet) against nodelets-threaded (gait_node's
+        control and publisher threads, the runner subscribed per tick over TCP): the same report,
+        for a run with command changes, holds and a push, and for one that falls (board.yaml: the
+        fall found in the batches). In a run that falls, ticks_relayed is left out: per tick over
+        TCP, whether the fall tick's targets count depends on which of two connections the runner
+        reads first (the batches hold the ground truth before the targets: never)."""
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_modes_')
+        for name in ('determinism.yaml', 'board.yaml'):
+            rs = []
+            for mode in ('nodelets', 'nodelets-threaded'):
+                report = os.path.join(tmp, '%s.%s.json' % (name, mode))
+                p, _ = run(os.path.join(HERE, name), report, '--nodes', mode)
+                self.assertEqual(p.returncode, 0, '%s --nodes %s failed:\n%s\n%s' % (name, mode, p.stdout, p.stderr))
+                with open(report) as f:
+                    r = json.load(f)
+                for k in WALL_KEYS:
+                    r.pop(k)
+                rs.append(r)
+            self.assertEqual(rs[0]['fell'], name == 'board.yaml', name)
+            if rs[0]['fell']:
+                self.assertEqual(rs[0]['fall_reason'], 'tilt')
+                self.assertEqual(rs[0]['ticks_relayed'], int(round(rs[0]['fall_time'] / 0.01)) - 1)
+                for r in rs:
+                    r.pop('ticks_relayed')
+            else:
+                self.assertTrue(rs[0]['ticks_consecutive'])
+                self.assertEqual(len(rs[0]['pushes']), 1)
+            self.assertEqual(rs[0], rs[1], '%s: the two modes differ' % name)
 
     def check_bag(self, path, report):
         """run_scenario --bag: every tick's targets, the measured joints, IMU, ground truth, gait state,
