@@ -48,7 +48,6 @@ class RecorderNodelet : public nodelet::Nodelet {
 
   void onInit() override {
     ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
-    pub_ = pnh.advertise<omni_gait::RunRecord>("record", 1000);
     batch_ = boost::make_shared<omni_gait::RunRecord>();
     gt_sub_ = subscribe<nav_msgs::Odometry>(nh, "/sim_node/ground_truth", &RecorderNodelet::onGroundTruth);
     state_sub_ = subscribe<omni_gait::GaitState>(nh, "/gait_node/state", &RecorderNodelet::onState);
@@ -56,6 +55,10 @@ class RecorderNodelet : public nodelet::Nodelet {
     target_sub_ = subscribe<sensor_msgs::JointState>(nh, "joint_targets", &RecorderNodelet::onTargets);
     reason_sub_ = subscribe<std_msgs::String>(nh, "/sim_node/fall_reason", &RecorderNodelet::onFallReason);
     holding_sub_ = subscribe<std_msgs::UInt32>(nh, "/sim_node/holding", &RecorderNodelet::onHolding);
+    // Last: a subscriber of ~record (the runner waits for its connection before the run starts)
+    // finds every subscription above in place (a topic published in this process is connected at
+    // subscribe() already).
+    pub_ = pnh.advertise<omni_gait::RunRecord>("record", 1000);
   }
 
   template <class M>
@@ -122,6 +125,7 @@ class RecorderNodelet : public nodelet::Nodelet {
 
   /// Publishes the batch (with `holding`) and starts a new one with the same joint names.
   void flush(std::uint32_t holding) {
+    if (!pub_) return;  // a latched ~fall_reason delivered while subscribing, before the advertise
     batch_->holding = holding;
     pub_.publish(batch_);
     auto next = boost::make_shared<omni_gait::RunRecord>();
