@@ -550,12 +550,8 @@ class Runner(Recorder):
             if self.done.is_set():
                 return
             k = int(round(stamp.to_sec() / DT))
-            with self.lock:
-                fall_k = self.fall_k
-            if k >= self.K or (fall_k is not None and k >= fall_k):
-                self.done.set()
+            if not self._relayed(k):
                 return
-            self.relayed.append(k)
             self.targets[k] = self._legs(m.target_names, m.target_position[n * i:n * i + n])
         try:
             if m.holding and not self.done.is_set():
@@ -564,6 +560,17 @@ class Runner(Recorder):
                 self.progress(k)
         except Exception as e:  # a service died: the run is over
             self.fail('tick %d: %s' % (m.holding or k or 0, e))
+
+    def _relayed(self, k):
+        """Whether gait_node's targets of tick k belong to the run (before its end and its fall):
+        then k is recorded as relayed; at the first that does not, the run is done."""
+        with self.lock:
+            fall_k = self.fall_k
+        if k >= self.K or (fall_k is not None and k >= fall_k):
+            self.done.set()
+            return False
+        self.relayed.append(k)
+        return True
 
     def held(self, k):
         """sim_node stands at tick k (one of self.holds) until hold_next: what is due there."""
@@ -624,12 +631,8 @@ class Runner(Recorder):
             return
         k = raw_tick(m._buff)
         try:
-            with self.lock:
-                fall_k = self.fall_k
-            if k >= self.K or (fall_k is not None and k >= fall_k):
-                self.done.set()
+            if not self._relayed(k):
                 return
-            self.relayed.append(k)
             self.targets[k] = bytes(m._buff)
             if k in self.holds:   # sim_node stands at tick k until hold_next
                 self.held(k)

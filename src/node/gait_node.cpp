@@ -536,17 +536,7 @@ void GaitNode::clockTick(const ros::Time& clock) {
     clock_next_ = clock;
   }
   if (!(clock >= clock_next_ || clock + period_ * 2.0 < clock_next_)) return;
-  const ros::Time now = clock;
-  double dt = (now - clock_last_).toSec();
-  if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset)
-    dt = 0.0;
-    clock_next_ = now;
-    odometry_.reset();
-  }
-  tick(now, dt);
-  clock_last_ = now;
-  clock_next_ += period_;
-  if (clock_next_ <= now) clock_next_ = now + period_;
+  tickAt(clock, &clock_last_, &clock_next_);
   publishPending(false);
 }
 
@@ -682,17 +672,21 @@ void GaitNode::controlLoop() {
   ros::Time next = now;
   while (!stop_ && ros::ok()) {
     if (!waitUntil(next, &now)) break;
-    double dt = (now - last).toSec();
-    if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset, system clock set)
-      dt = 0.0;
-      next = now;
-      odometry_.reset();
-    }
-    tick(now, dt);
-    last = now;
-    next += period_;
-    if (next <= now) next = now + period_;  // overrun: skip the missed ticks
+    tickAt(now, &last, &next);
   }
+}
+
+void GaitNode::tickAt(const ros::Time& now, ros::Time* last, ros::Time* next) {
+  double dt = (now - *last).toSec();
+  if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset, system clock set)
+    dt = 0.0;
+    *next = now;
+    odometry_.reset();
+  }
+  tick(now, dt);
+  *last = now;
+  *next += period_;
+  if (*next <= now) *next = now + period_;  // overrun: skip the missed ticks
 }
 
 void GaitNode::tick(const ros::Time& now, double dt) {

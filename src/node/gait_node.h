@@ -140,6 +140,10 @@ class GaitNode {
   /// After the control thread has ended: publishes what is left and joins the publisher thread.
   void stopPublishing();
   bool waitUntil(const ros::Time& deadline, ros::Time* now);
+  /// The tick at `now` on the schedule of controlLoop() and clockTick(): dt since `*last` (0 after
+  /// a clock jump, which also restarts the odometry), tick(), then `*last` = now and `*next` one
+  /// period on (skipping missed ticks).
+  void tickAt(const ros::Time& now, ros::Time* last, ros::Time* next);
   void tick(const ros::Time& now, double dt);
   void paramLoop();
   void pollParams();
