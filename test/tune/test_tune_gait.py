@@ -453,6 +453,40 @@ class Spec(unittest.TestCase):
                 tune.load_spec(write(os.path.join(tmp, 'x.yaml'), dict(d, feedback=f)), none)
             self.assertIn(msg, str(e.exception))
 
+    def test_reference_gives_every_trial_the_recorded_reference(self):
+        """reference: FILE (with the feedback on) puts the recorded limit-cycle reference into every
+        trial's config (gait_node's ~feedback_reference, walk_probe --reference): the corrections act
+        from the start, so the same parameters score otherwise than with the reference still to be
+        learned; a missing file, the feedback off, or a malformed reference: one error naming
+        reference, before anything runs."""
+        tune = load_tune()
+        tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_ref_')
+        push = push_scenario(tmp)
+        none = tune.no_overrides()
+        ref = os.path.join(PKG, 'config', 'feedback_board_reference.yaml')
+        d = dict(GOOD, scenarios=[{'file': push}], feedback=os.path.join(PKG, 'config', 'feedback_board_recorded.yaml'))
+        learning = tune.load_spec(write(os.path.join(tmp, 'learn.yaml'), d), none)
+        recorded = tune.load_spec(write(os.path.join(tmp, 'ref.yaml'), dict(d, reference=ref)), none)
+        params = tune.start_values(recorded)
+        self.assertEqual(tune.trial_config(recorded, params)['feedback_reference'], ref)
+        self.assertNotIn('feedback_reference', tune.trial_config(learning, params))
+        a, _ = tune.evaluate(learning, params)
+        b, _ = tune.evaluate(recorded, params)
+        print('score learning the reference %r, with the recorded one %r' % (a, b))
+        self.assertNotEqual(a, b)
+        self.assertEqual(tune.evaluate(recorded, params)[0], b)   # deterministic
+        malformed = write(os.path.join(tmp, 'bad_ref.yaml'), {'reference': {'phase_bins': 3}})
+        for extra, msg in (({'reference': os.path.join(tmp, 'none.yaml')}, 'reference: no such file'),
+                           ({'reference': ref, 'feedback': None}, 'reference: the balance feedback is off'),
+                           ({'reference': malformed}, 'reference: reference file')):
+            bad = dict(d, **extra)
+            if bad['feedback'] is None:
+                bad.pop('feedback')
+            with self.assertRaises(tune.SpecError) as e:
+                tune.load_spec(write(os.path.join(tmp, 'bad.yaml'), bad), none)
+            print('%s -> %s' % (extra, e.exception))
+            self.assertIn(msg, str(e.exception))
+
     def test_feedback_gains_are_searched_in_the_feedback_map(self):
         """parameters feedback/<action>/<gain> (ranges from gait_pattern --feedback-param-ranges): each
         trial's value goes into its config's feedback map and changes the closed-loop score; searched

@@ -11,6 +11,9 @@ Spec (YAML; relative paths are relative to the spec file):
     feedback: ../config/feedback_sagittal.yaml   # optional: every trial closed loop with this feedback: map
                                          #   (as run_scenario --feedback); its parameters can then be
                                          #   searched as feedback/<action>/<gain>, feedback/<global>
+    reference: ../config/feedback_board_reference.yaml   # optional, with the feedback on: every trial's
+                                         #   feedback starts from this recorded limit-cycle reference
+                                         #   (as run_scenario --reference; walk_probe --save-reference)
     parameters:                          # the search space: any of C1-C27, Ct0, Ct1, nominal_period,
       C17: {low: 0.03, high: 0.05}       #   max_velocity/x, max_velocity/y, max_velocity/phi;
       C25: {low: 0.06, high: 0.1, why: "..."}   # optional log: true, step: S, why (into the output)
@@ -72,7 +75,7 @@ from .randomize import robot_scenario
 PROG = 'tune_gait'
 MAXV_KEYS = ('max_velocity/x', 'max_velocity/y', 'max_velocity/phi')
 OBJECTIVE_DEFAULTS = {'speed': 1.0, 'overshoot': 0.5, 'fall': 3.0, 'tilt': 0.5, 'heading': 0.5}
-TOP_KEYS = ('study', 'urdf', 'robot', 'servo_config', 'storage', 'start_config', 'feedback', 'parameters', 'notes', 'scenarios',
+TOP_KEYS = ('study', 'urdf', 'robot', 'servo_config', 'storage', 'start_config', 'feedback', 'reference', 'parameters', 'notes', 'scenarios',
             'servo', 'objective', 'randomize',
             'trials',
             'workers', 'backend', 'seed', 'sampler', 'sigma0', 'calibrate', 'warm_start', 'verify',
@@ -193,6 +196,14 @@ def load_spec(path, overrides):
             start['feedback'] = load_feedback_map(s['feedback'], 'feedback')
         except ScenarioError as e:
             raise SpecError(str(e))
+    if raw.get('reference') is not None:   # the feedback's recorded reference, in every trial's config
+        path = _path(base, raw['reference'], 'reference')
+        if not os.path.isfile(path):
+            raise SpecError('reference: no such file %s' % path)
+        if not feedback_on(start):
+            raise SpecError('reference: the balance feedback is off (give feedback: FILE, a feedback: map with '
+                            'enabled: true)')
+        start['feedback_reference'] = path   # gait_node's ~feedback_reference, walk_probe --reference
     # The robot: the spec's urdf, robot, servo_config (relative to the spec), the command line's on top.
     files = {}
     for key, opt in (('urdf', 'urdf'), ('robot', 'robot'), ('servo_config', 'servo_config')):
@@ -296,7 +307,10 @@ def load_spec(path, overrides):
         sc['servo'] = dict(sc['servo'], **servo_all)   # the spec's servo overrides on every scenario
         # What sim_node or walk_probe would be started with, checked by the simulator itself.
         # (With the spec's feedback map: walk_probe --feedback checks it as well.)
-        err = check_simulation(dict(sc, feedback=start.get('feedback')), pkg, base_robot, s['start_config'])
+        err = check_simulation(dict(sc, feedback=start.get('feedback'), feedback_reference=start.get('feedback_reference')),
+                               pkg, base_robot, s['start_config'])
+        if err and err.startswith('reference file '):   # walk_probe --check loads the reference too
+            raise SpecError('reference: %s' % err)
         if err:
             raise SpecError('%s.file: %s: simulator configuration: %s' % (w, f, err))
         if sc['gait_params']:
