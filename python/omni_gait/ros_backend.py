@@ -694,8 +694,11 @@ def run(args, s, pkg, robot, gait_config, fall, timeout, report_path):
     ok = False
     log = os.path.join(tmp, 'roslaunch.log')
     # --nodes nodelets: gait_node ticks in sim_node's thread (~tick_on_clock) and the records come
-    # from omni_gait/RecorderNodelet beside them (not with --attach: nodes started elsewhere).
-    recorder = args.nodes == 'nodelets' and not args.attach
+    # from omni_gait/RecorderNodelet beside them (not with --attach: nodes started elsewhere; not
+    # with --bag: rosbag record, another process fed over TCP, does not keep up with that pace on a
+    # loaded machine and loses messages: up to 95 of 600 joint_states in scenario_determinism beside
+    # another test; with gait_node's own threads, about 18x, it keeps up).
+    recorder = args.nodes == 'nodelets' and not args.attach and not args.bag
     try:
         if not args.attach:
             port = free_port()

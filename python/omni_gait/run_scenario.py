@@ -81,7 +81,9 @@ def main(argv):
                     help='run only the first S simulated seconds (commands and pushes after it dropped)')
     ap.add_argument('--timeout', type=float, default=None, help='wall-clock limit [s] (default 120 + 4 x duration)')
     ap.add_argument('--bag', help='also record the run into this rosbag (ROS backend): ' + ', '.join(BAG_TOPICS) +
-                    ', stamped in simulated time, for RViz (rosbag play --clock) or rqt_bag-style plotting')
+                    ', stamped in simulated time, for RViz (rosbag play --clock) or rqt_bag-style plotting; with '
+                    '--nodes nodelets, gait_node then keeps its own threads (as nodelets-threaded), at whose pace '
+                    'rosbag record keeps up')
     ap.add_argument('--feedback', help='balance feedback parameters: a file with a feedback: map '
                     '(config/feedback_sagittal.yaml), closed loop in both backends as gait_node with them '
                     '(default: the gait config\'s own feedback map, if any; none: open loop)')

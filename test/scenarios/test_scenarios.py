@@ -236,8 +236,9 @@ class Determinism(unittest.TestCase):
         for i in range(2):  # at the same time: different masters, the same result
             reports.append(os.path.join(tmp, 'run%d.json' % i))
             # Recording the run changes nothing in it, nor do the nodes as nodelets in one process
-            # on one CPU (the first run: the defaults, --nodes nodelets --cpu auto) against the two
-            # executables where the scheduler puts them (--nodes separate --cpu off).
+            # on one CPU (the first run: the defaults, --nodes nodelets --cpu auto, which with --bag
+            # keeps gait_node's own threads) against the two executables where the scheduler puts
+            # them (--nodes separate --cpu off).
             extra = ['--bag', bag] if i == 0 else ['--nodes', 'separate', '--cpu', 'off']
             procs.append(subprocess.Popen([sys.executable, RUNNER, scenario, '--report', reports[-1], '--quiet'] + extra,
                                           stdout=subprocess.PIPE, stderr=subprocess.PIPE,
