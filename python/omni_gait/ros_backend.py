@@ -332,6 +332,11 @@ def raw_tick(buff):
     return int(round((float(secs) + float(nsecs) / 1e9) / DT))
 
 
+def stamp_tick(stamp):
+    """The control tick of a deserialized stamp (rospy.Time): round(stamp / DT)."""
+    return int(round(stamp.to_sec() / DT))
+
+
 def quat_yaw_tilt(q):
     yaw = math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
     r22 = 1.0 - 2.0 * (q.x * q.x + q.y * q.y)
@@ -516,7 +521,7 @@ class Runner(Recorder):
         self._ground_truth(m.header.stamp, p.x, p.y, p.z, m.pose.pose.orientation)
 
     def _ground_truth(self, stamp, x, y, z, q):
-        k = int(round(stamp.to_sec() / DT))
+        k = stamp_tick(stamp)
         yaw, tilt = quat_yaw_tilt(q)
         with self.lock:
             self.gt[k] = (x, y, z, yaw, tilt)
@@ -539,17 +544,17 @@ class Runner(Recorder):
         with self.lock:
             if not self.decoded:
                 for stamp, tau, motion in zip(m.state_stamp, m.state_tau, m.state_motion):
-                    self.states[int(round(stamp.to_sec() / DT))] = (tau, motion)
+                    self.states[stamp_tick(stamp)] = (tau, motion)
                 n = len(m.measured_names)
                 for i, stamp in enumerate(m.measured_stamp):
-                    self.measured[int(round(stamp.to_sec() / DT))] = self._legs(
+                    self.measured[stamp_tick(stamp)] = self._legs(
                         m.measured_names, m.measured_position[n * i:n * i + n])
         n = len(m.target_names)
         k = None
         for i, stamp in enumerate(m.target_stamp):
             if self.done.is_set():
                 return
-            k = int(round(stamp.to_sec() / DT))
+            k = stamp_tick(stamp)
             if not self._relayed(k):
                 return
             self.targets[k] = self._legs(m.target_names, m.target_position[n * i:n * i + n])

@@ -7,7 +7,6 @@
 #include <sys/mman.h>
 #include <time.h>
 
-#include <boost/bind/bind.hpp>
 #include <boost/make_shared.hpp>
 
 #include <algorithm>
@@ -213,21 +212,10 @@ bool GaitNode::init(std::string* error) {
   odom_pub_ = pnh_.advertise<nav_msgs::Odometry>("odom", kTickQueue);
   cmd_sub_ = nh_.subscribe("cmd_vel", 10, &GaitNode::cmdCallback, this,
                            ros::TransportHints().tcpNoDelay());
-  {
-    ros::SubscribeOptions ops = ros::SubscribeOptions::create<sensor_msgs::JointState>(
-        "joint_states", 1, boost::bind(&GaitNode::jointStatesCallback, this, boost::placeholders::_1), ros::VoidPtr(),
-        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : nh_.getCallbackQueue());
-    ops.transport_hints = ros::TransportHints().tcpNoDelay();
-    js_sub_ = nh_.subscribe(ops);
-  }
+  js_sub_ = subscribeVia(nh_, "joint_states", 1, &GaitNode::jointStatesCallback, this,
+                         sensorQueue(nh_.getCallbackQueue()));
   updateImuSubscription(params_.feedback.enabled);
-  if (sim_time_) {
-    ros::SubscribeOptions ops = ros::SubscribeOptions::create<rosgraph_msgs::Clock>(
-        "/clock", 10, boost::bind(&GaitNode::clockCallback, this, boost::placeholders::_1), ros::VoidPtr(),
-        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : &clock_queue_);
-    ops.transport_hints = ros::TransportHints().tcpNoDelay();
-    clock_sub_ = nh_.subscribe(ops);
-  }
+  if (sim_time_) clock_sub_ = subscribeVia(nh_, "/clock", 10, &GaitNode::clockCallback, this, sensorQueue(&clock_queue_));
   // Last: a client that sees ~walk_in_place finds every subscription above in place (in a nodelet
   // manager the master shows the process's /clock subscription, not this node's).
   save_reference_srv_ = pnh_.advertiseService("save_feedback_reference", &GaitNode::saveReferenceCallback, this);
@@ -330,11 +318,7 @@ void GaitNode::updateImuSubscription(bool enabled) {
   std::lock_guard<std::mutex> lock(imu_sub_mutex_);
   if (stop_) return;
   if (enabled && !imu_sub_) {
-    ros::SubscribeOptions ops = ros::SubscribeOptions::create<sensor_msgs::Imu>(
-        "imu", 1, boost::bind(&GaitNode::imuCallback, this, boost::placeholders::_1), ros::VoidPtr(),
-        tick_on_clock_ ? static_cast<ros::CallbackQueueInterface*>(&inline_queue_) : nh_.getCallbackQueue());
-    ops.transport_hints = ros::TransportHints().tcpNoDelay();
-    imu_sub_ = nh_.subscribe(ops);
+    imu_sub_ = subscribeVia(nh_, "imu", 1, &GaitNode::imuCallback, this, sensorQueue(nh_.getCallbackQueue()));
     ROS_INFO("gait_node: balance feedback on (~feedback/enabled): subscribed to %s", imu_sub_.getTopic().c_str());
   } else if (!enabled && imu_sub_) {
     ROS_INFO("gait_node: balance feedback off (~feedback/enabled false): unsubscribed from %s; the corrections "
@@ -342,6 +326,10 @@ void GaitNode::updateImuSubscription(bool enabled) {
     imu_sub_.shutdown();
     imu_sub_ = ros::Subscriber();
   }
+}
+
+ros::CallbackQueueInterface* GaitNode::sensorQueue(ros::CallbackQueueInterface* otherwise) {
+  return tick_on_clock_ ? &inline_queue_ : otherwise;
 }
 
 bool GaitNode::saveReferenceCallback(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {

@@ -158,6 +158,9 @@ class GaitNode {
   /// Subscribes to imu while the feedback is enabled, unsubscribes otherwise (init and the
   /// parameter thread; says so once per change).
   void updateImuSubscription(bool enabled);
+  /// Where /clock, joint_states and imu callbacks run: inline_queue_ with ~tick_on_clock (in the
+  /// publisher's thread), else `otherwise`.
+  ros::CallbackQueueInterface* sensorQueue(ros::CallbackQueueInterface* otherwise);
   /// Before the first tick (control thread, not real-time): waits for joint_states and starts
   /// the blend from the measured joints, or says why the node starts from the halt pose.
   /// With `can_wait` false (~tick_on_clock: the simulator's thread, which must not wait for its

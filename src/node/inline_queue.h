@@ -12,8 +12,12 @@
 #pragma once
 
 #include <ros/callback_queue_interface.h>
+#include <ros/node_handle.h>
+
+#include <boost/bind/bind.hpp>
 
 #include <cstdint>
+#include <string>
 
 namespace omni_gait {
 namespace node {
@@ -28,6 +32,19 @@ class InlineCallbackQueue : public ros::CallbackQueueInterface {
   /// Nothing is ever queued.
   void removeByID(uint64_t /*owner_id*/) override {}
 };
+
+/// Subscribes `nh` to `topic` (`queue_size` messages) with `object`'s member `callback`, its
+/// callbacks served by `queue` (an InlineCallbackQueue, or a node handle's queue), TCP_NODELAY
+/// over the network.
+template <class M, class T>
+ros::Subscriber subscribeVia(ros::NodeHandle& nh, const std::string& topic, std::uint32_t queue_size,
+                             void (T::*callback)(const boost::shared_ptr<M const>&), T* object,
+                             ros::CallbackQueueInterface* queue) {
+  ros::SubscribeOptions ops = ros::SubscribeOptions::create<M>(
+      topic, queue_size, boost::bind(callback, object, boost::placeholders::_1), ros::VoidPtr(), queue);
+  ops.transport_hints = ros::TransportHints().tcpNoDelay();
+  return nh.subscribe(ops);
+}
 
 }  // namespace node
 }  // namespace omni_gait

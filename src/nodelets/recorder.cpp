@@ -23,7 +23,6 @@
 #include <std_msgs/String.h>
 #include <std_msgs/UInt32.h>
 
-#include <boost/bind/bind.hpp>
 #include <boost/make_shared.hpp>
 
 #include <mutex>
@@ -49,12 +48,12 @@ class RecorderNodelet : public nodelet::Nodelet {
   void onInit() override {
     ros::NodeHandle nh = getNodeHandle(), pnh = getPrivateNodeHandle();
     batch_ = boost::make_shared<omni_gait::RunRecord>();
-    gt_sub_ = subscribe<nav_msgs::Odometry>(nh, "/sim_node/ground_truth", &RecorderNodelet::onGroundTruth);
-    state_sub_ = subscribe<omni_gait::GaitState>(nh, "/gait_node/state", &RecorderNodelet::onState);
-    js_sub_ = subscribe<sensor_msgs::JointState>(nh, "joint_states", &RecorderNodelet::onJointStates);
-    target_sub_ = subscribe<sensor_msgs::JointState>(nh, "joint_targets", &RecorderNodelet::onTargets);
-    reason_sub_ = subscribe<std_msgs::String>(nh, "/sim_node/fall_reason", &RecorderNodelet::onFallReason);
-    holding_sub_ = subscribe<std_msgs::UInt32>(nh, "/sim_node/holding", &RecorderNodelet::onHolding);
+    gt_sub_ = subscribe(nh, "/sim_node/ground_truth", &RecorderNodelet::onGroundTruth);
+    state_sub_ = subscribe(nh, "/gait_node/state", &RecorderNodelet::onState);
+    js_sub_ = subscribe(nh, "joint_states", &RecorderNodelet::onJointStates);
+    target_sub_ = subscribe(nh, "joint_targets", &RecorderNodelet::onTargets);
+    reason_sub_ = subscribe(nh, "/sim_node/fall_reason", &RecorderNodelet::onFallReason);
+    holding_sub_ = subscribe(nh, "/sim_node/holding", &RecorderNodelet::onHolding);
     // Last: a subscriber of ~record (the runner waits for its connection before the run starts)
     // finds every subscription above in place (a topic published in this process is connected at
     // subscribe() already).
@@ -64,10 +63,7 @@ class RecorderNodelet : public nodelet::Nodelet {
   template <class M>
   ros::Subscriber subscribe(ros::NodeHandle& nh, const std::string& topic,
                             void (RecorderNodelet::*callback)(const boost::shared_ptr<M const>&)) {
-    ros::SubscribeOptions ops = ros::SubscribeOptions::create<M>(
-        topic, 1000, boost::bind(callback, this, boost::placeholders::_1), ros::VoidPtr(), &inline_queue_);
-    ops.transport_hints = ros::TransportHints().tcpNoDelay();
-    return nh.subscribe(ops);
+    return node::subscribeVia(nh, topic, 1000, callback, this, &inline_queue_);
   }
 
   void onGroundTruth(const nav_msgs::Odometry::ConstPtr& m) {
