@@ -530,6 +530,22 @@ class Spec(unittest.TestCase):
     def test_not_yaml(self):
         self.bad(lambda s, t: None, 'YAML', raw='parameters: [1, 2\n')
 
+    def test_every_shipped_spec_loads(self):
+        """The searches kept as records in tune/ (each a YAML map with scenarios) stay valid specs:
+        their scenarios, start configs, feedback files and ranges load as tune_gait loads them."""
+        import glob
+        tune = load_tune()
+        specs = []
+        for p in sorted(glob.glob(os.path.join(PKG, 'tune', '*.yaml'))):
+            with open(p) as f:
+                raw = yaml.safe_load(f)
+            if isinstance(raw, dict) and 'scenarios' in raw:
+                specs.append(p)
+                s = tune.load_spec(p, tune.no_overrides())
+                self.assertTrue(s['scenarios'], p)
+        self.assertIn(os.path.join(PKG, 'tune', 'nimbro_op_sim.yaml'), specs)
+        self.assertIn(os.path.join(PKG, 'tune', 'nimbro_op_sim_feedback_push_c.yaml'), specs)
+
     def test_robot_without_its_description(self):
         # The second robot's URDF with the canonical names: check_robot's line with the names to write.
         self.bad(lambda s, t: s.update(urdf=os.path.join(PKG, 'urdf', 'kidsize.urdf')),
