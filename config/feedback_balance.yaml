@@ -4,7 +4,8 @@
 # trial #148 of 150: one push of 2.9 N s per phase to the left and to the right, six phases, forward
 # and sideways walking; records tune/results/nimbro_op_sim_feedback_lateral_*): hip roll (PD), ankle
 # roll, the support foot's roll, the lateral step size, the step timing and arm roll from the fused
-# roll deviation. config/feedback.yaml stays the default (off); load this one instead, e.g.
+# roll deviation. config/feedback.yaml, the default, is this set switched off (enabled false; every other
+# value the same, tested); load this one to have it on from the start, e.g.
 #   walk_probe --config config/nimbro_op_sim.yaml --feedback config/feedback_balance.yaml ...
 #   <rosparam command="load" ns="gait_node" file="$(find omni_gait)/config/feedback_balance.yaml"/>
 # Measured with config/nimbro_op_sim.yaml in walk_probe (test/experiments/push_bisect.py --t0 12

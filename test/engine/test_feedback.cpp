@@ -768,8 +768,20 @@ TEST(FeedbackBitIdentity, DisabledWithGainsIsTheEngineWithoutFeedback) {
   EXPECT_TRUE(runPair(&fb, &differed)) << differed << " ticks differed";
 }
 
+TEST(FeedbackBitIdentity, TheShippedFileIsTheEngineWithoutFeedback) {
+  // config/feedback.yaml, the default: off, with the tuned gains of config/feedback_balance.yaml.
+  FeedbackConfig c;
+  std::string error;
+  ASSERT_TRUE(loadFeedbackYaml(std::string(OMNI_GAIT_SOURCE_DIR) + "/config/feedback.yaml", &c, &error)) << error;
+  ASSERT_FALSE(c.enabled);
+  ASSERT_GT(c[Correction::kStepSagittal].limit, 0.0);
+  BalanceFeedback fb(c);
+  int differed = 0;
+  EXPECT_TRUE(runPair(&fb, &differed)) << differed << " ticks differed";
+}
+
 TEST(FeedbackBitIdentity, EnabledWithAllGainsZeroIsTheEngineWithoutFeedback) {
-  FeedbackConfig c;  // the shipped config/feedback.yaml: all gains 0
+  FeedbackConfig c;  // the library's defaults: all gains 0
   c.enabled = true;
   c.learn_strides = 3;
   BalanceFeedback fb(c);
@@ -891,7 +903,9 @@ TEST(FeedbackRealTime, StepAllocatesNothing) {
 
 // ---------------------------------------------------------------- config/feedback.yaml
 
-TEST(FeedbackConfig, ShippedYamlIsOffAndListsEveryParameter) {
+// config/feedback.yaml (the default) is off and holds the tuned general set, config/feedback_balance.yaml,
+// so that ~feedback/enabled alone switches the tuned feedback on: every other value the same.
+TEST(FeedbackConfig, ShippedYamlIsOffWithTheBalanceSetsGainsAndListsEveryParameter) {
   const std::string path = std::string(OMNI_GAIT_SOURCE_DIR) + "/config/feedback.yaml";
   FeedbackConfig c;
   c.enabled = true;  // the file must switch it off
@@ -899,8 +913,16 @@ TEST(FeedbackConfig, ShippedYamlIsOffAndListsEveryParameter) {
   std::string error;
   ASSERT_TRUE(loadFeedbackYaml(path, &c, &error)) << error;
   EXPECT_FALSE(c.enabled);
-  const FeedbackConfig d;
-  for (const FeedbackParam& p : feedbackParams()) EXPECT_EQ(p.of(c), p.of(d)) << p.name();
+  FeedbackConfig balance;
+  ASSERT_TRUE(loadFeedbackYaml(std::string(OMNI_GAIT_SOURCE_DIR) + "/config/feedback_balance.yaml", &balance, &error))
+      << error;
+  EXPECT_TRUE(balance.enabled);
+  int gains = 0;
+  for (const FeedbackParam& p : feedbackParams()) {  // the numeric ones: all but enabled
+    EXPECT_EQ(p.of(c), p.of(balance)) << p.name();
+    gains += p.correction >= 0 && std::strcmp(p.key, "limit") == 0 && p.of(c) > 0.0;
+  }
+  EXPECT_EQ(gains, kNumCorrections) << "every action of the general set is on (when enabled)";
   // Every parameter is written out in the file (with its comment), not left to the defaults.
   const YAML::Node f = YAML::LoadFile(path)["feedback"];
   ASSERT_TRUE(f.IsMap());

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """rostest of the gait node's balance feedback (test/node/gait_node_feedback.test): with
-config/feedback.yaml (off) the node does not subscribe to imu and ~state says DISABLED; enabled
-live it subscribes, learns the upright cycle (which ~save_feedback_reference writes to a file), and a forward tilt beyond the learned one gives the
+config/feedback.yaml (off, with the tuned general set's gains) the node does not subscribe to imu
+and ~state says DISABLED; enabled live (the arm pitch gain alone) it subscribes, learns the upright cycle (which ~save_feedback_reference writes to a file), and a forward tilt beyond the learned one gives the
 arm pitch correction of its gain; imu silence is a dropout and the correction fades out within a
 step; an invalid gain is refused with one error line naming it; disabled again it unsubscribes."""
 import math
@@ -23,6 +23,7 @@ from gait_node_helpers import start_wall_time, wait_for  # noqa: E402
 from omni_gait.msg import GaitState  # noqa: E402
 
 NODE = '/gait_node'
+PKG = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 
 
 def imu_subscribers():
@@ -77,10 +78,18 @@ class GaitNodeFeedbackTest(unittest.TestCase):
         self.assertEqual(s.feedback_status, GaitState.FEEDBACK_DISABLED)
         self.assertEqual(s.correction_arm_pitch, 0.0)
         self.assertIs(rospy.get_param(NODE + '/feedback/enabled'), False)
-        self.assertEqual(rospy.get_param(NODE + '/feedback/arm_pitch/kp'), 0.0)
+        import yaml
+        with open(os.path.join(PKG, 'config', 'feedback_balance.yaml')) as f:
+            balance = yaml.safe_load(f)['feedback']   # the file's gains are the tuned general set's
+        self.assertEqual(rospy.get_param(NODE + '/feedback/arm_pitch/kp'), balance['arm_pitch']['kp'])
+        self.assertEqual(rospy.get_param(NODE + '/feedback/step_sagittal/limit'), balance['step_sagittal']['limit'])
 
-        # On, live: a fast-learning reference, the arm pitch gain. Stepping in place, upright.
+        # On, live: a fast-learning reference, the arm pitch gain alone (every other action's limit
+        # 0: off). Stepping in place, upright.
         self.walk_in_place(True)
+        for action, gains in balance.items():
+            if isinstance(gains, dict) and action != 'arm_pitch':
+                rospy.set_param(NODE + '/feedback/%s/limit' % action, 0.0)
         rospy.set_param(NODE + '/feedback/learn_strides', 1.0)
         rospy.set_param(NODE + '/feedback/arm_pitch', {'kp': 1.0, 'limit': 0.15})
         rospy.set_param(NODE + '/feedback/enabled', True)
