@@ -1,0 +1,97 @@
+#!/usr/bin/python3
+"""Does the balance feedback's push gain hold on robots other than the one it was tuned on?
+The worst-phase push envelope (push_bisect.py's bisection over six phases of the step, stepping in
+place, 0.05 s pushes at base_link, t0 12 s) open loop and with each --feedback file, on the nominal
+robot and with one factor of tune_gait's randomization changed at a time (envelope.py's files:
+servo gain, latency, floor friction, link masses, trunk centre of mass, supply voltage, backlash,
+floor tilt).
+
+  /usr/bin/python3 test/experiments/push_transfer.py [--cases nominal,gain=0.75,latency=12,...]
+      [--feedback config/feedback_balance.yaml ...] [--dirs forward,backward,left,right] [--json F]
+Prints one line per case, feedback and direction (worst and best phase [N s]), then a table.
+"""
+import argparse
+import json
+import os
+import shutil
+import sys
+import tempfile
+
+import envelope
+import probe
+import push_bisect
+
+FACTORS = {f[0]: f for f in envelope.FACTORS}
+
+
+def case_files(case, tmp):
+    """'nominal' or 'factor=value' -> walk_probe's --servo, --sim, --urdf arguments."""
+    if case == 'nominal':
+        servo, sim, urdf = envelope.servo_file(tmp), envelope.sim_file(tmp), envelope.URDF
+    else:
+        factor, _, value = case.partition('=')
+        if factor not in FACTORS:
+            raise SystemExit("push_transfer: unknown factor '%s' (known: %s)" % (factor, ', '.join(FACTORS)))
+        try:
+            v = float(value)
+        except ValueError:
+            raise SystemExit("push_transfer: case '%s': the value is not a number" % case)
+        servo, sim, urdf = envelope.files_for(factor, v, tmp)
+    return ['--servo', servo, '--sim', sim, '--urdf', urdf]
+
+
+def worst_phase(direction, robot_args, feedback, a):
+    cfg_args = robot_args + (['--feedback', feedback] if feedback else [])
+    cycle = push_bisect.gait_cycle(a.config, cfg_args)
+    times = [round(a.t0 + k * cycle / a.phases, 3) for k in range(a.phases)]
+    survived = [push_bisect.bisect(direction, t, a, cfg_args)[0] for t in times]
+    return min(survived), max(survived)
+
+
+def main():
+    ap = push_bisect.arguments()
+    ap.description = __doc__
+    ap.set_defaults(t0=12.0)
+    ap.add_argument('--cases', default='nominal,gain=0.75,gain=1.5,latency=12,mu=0.5,masses=1.1,com=1,com=-1')
+    ap.add_argument('--feedbacks', default='config/feedback_balance.yaml',
+                    help='comma-separated feedback files compared with open loop')
+    a = ap.parse_args()
+    a.walk = '0,0,0'
+    feedbacks = [''] + [os.path.abspath(f) for f in a.feedbacks.split(',') if f]
+    for f in feedbacks[1:]:
+        if not os.path.isfile(f):
+            raise SystemExit("push_transfer: no feedback file '%s'" % f)
+    dirs = a.dirs.split(',')
+    for d in dirs:
+        if d not in push_bisect.DIRS:
+            raise SystemExit("push_transfer: unknown direction '%s'" % d)
+    rows = []
+    for case in a.cases.split(','):
+        tmp = tempfile.mkdtemp(prefix='omni_gait_push_transfer_')
+        try:
+            robot = case_files(case, tmp)
+            for fb in feedbacks:
+                for d in dirs:
+                    lo, hi = worst_phase(d, robot, fb, a)
+                    rows.append({'case': case, 'feedback': os.path.relpath(fb, probe.PKG) if fb else 'open loop', 'direction': d, 'worst': lo, 'best': hi})
+                    print('%-12s %-32s %-9s worst %.2f  best %.2f N s' % (case, rows[-1]['feedback'], d, lo, hi), flush=True)
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+    print('\n| robot | feedback | ' + ' | '.join(dirs) + ' |')
+    print('|---|---|' + '---|' * len(dirs))
+    for case in a.cases.split(','):
+        for fb in feedbacks:
+            name = os.path.relpath(fb, probe.PKG) if fb else 'open loop'
+            cells = []
+            for d in dirs:
+                r = [x for x in rows if x['case'] == case and x['feedback'] == name and x['direction'] == d][0]
+                cells.append('%.1f (%.1f)' % (r['worst'], r['best']))
+            print('| %s | %s | %s |' % (case, name, ' | '.join(cells)))
+    if a.json:
+        with open(a.json, 'w') as f:
+            json.dump({'args': vars(a), 'rows': rows}, f, indent=1)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
