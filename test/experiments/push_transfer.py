@@ -1,13 +1,13 @@
 #!/usr/bin/python3
 """Does the balance feedback's push gain hold on robots other than the one it was tuned on?
 The worst-phase push envelope (push_bisect.py's bisection over six phases of the step, stepping in
-place, 0.05 s pushes at base_link, t0 12 s) open loop and with each --feedback file, on the nominal
+place, 0.05 s pushes at base_link, t0 12 s) open loop and with each --feedbacks file, on the nominal
 robot and with one factor of tune_gait's randomization changed at a time (envelope.py's files:
 servo gain, latency, floor friction, link masses, trunk centre of mass, supply voltage, backlash,
-floor tilt).
+floor tilt), or on the second robot (kidsize: urdf/kidsize.urdf with its own set config/kidsize.yaml).
 
   /usr/bin/python3 test/experiments/push_transfer.py [--cases nominal,gain=0.75,latency=12,...]
-      [--feedback config/feedback_balance.yaml ...] [--dirs forward,backward,left,right] [--json F]
+      [--feedbacks config/feedback_balance.yaml,...] [--dirs forward,backward,left,right] [--json F]
 Prints one line per case, feedback and direction (worst and best phase [N s]), then a table.
 """
 import argparse
@@ -24,8 +24,15 @@ import push_bisect
 FACTORS = {f[0]: f for f in envelope.FACTORS}
 
 
-def case_files(case, tmp):
-    """'nominal' or 'factor=value' -> walk_probe's --servo, --sim, --urdf arguments."""
+KIDSIZE = ['--urdf', os.path.join(probe.PKG, 'urdf', 'kidsize.urdf'), '--robot', os.path.join(probe.PKG, 'urdf', 'kidsize.yaml'),
+           '--servo', os.path.join(probe.PKG, 'config', 'kidsize_servo.yaml')]
+
+
+def case_files(case, tmp, config):
+    """'nominal', 'factor=value' or 'kidsize' (the second robot with its own set config/kidsize.yaml)
+    -> (walk_probe's robot arguments, the gait config)."""
+    if case == 'kidsize':
+        return KIDSIZE, os.path.join(probe.PKG, 'config', 'kidsize.yaml')
     if case == 'nominal':
         servo, sim, urdf = envelope.servo_file(tmp), envelope.sim_file(tmp), envelope.URDF
     else:
@@ -37,7 +44,7 @@ def case_files(case, tmp):
         except ValueError:
             raise SystemExit("push_transfer: case '%s': the value is not a number" % case)
         servo, sim, urdf = envelope.files_for(factor, v, tmp)
-    return ['--servo', servo, '--sim', sim, '--urdf', urdf]
+    return ['--servo', servo, '--sim', sim, '--urdf', urdf], config
 
 
 def worst_phase(direction, robot_args, feedback, a):
@@ -69,10 +76,10 @@ def main():
     for case in a.cases.split(','):
         tmp = tempfile.mkdtemp(prefix='omni_gait_push_transfer_')
         try:
-            robot = case_files(case, tmp)
+            robot, config = case_files(case, tmp, a.config)
             for fb in feedbacks:
                 for d in dirs:
-                    lo, hi = worst_phase(d, robot, fb, a)
+                    lo, hi = worst_phase(d, robot, fb, argparse.Namespace(**dict(vars(a), config=config)))
                     rows.append({'case': case, 'feedback': os.path.relpath(fb, probe.PKG) if fb else 'open loop', 'direction': d, 'worst': lo, 'best': hi})
                     print('%-12s %-32s %-9s worst %.2f  best %.2f N s' % (case, rows[-1]['feedback'], d, lo, hi), flush=True)
         finally:
