@@ -1,5 +1,5 @@
 # The push-envelope search, stage c: from tune/nimbro_op_sim_feedback_push.yaml's best trial #181
-# (tune/nimbro_op_sim_feedback_push_c_start.yaml: worst phase in place forward 3.8 N s, backward 2.6;
+# (tune/nimbro_op_sim_feedback_push_181.yaml: worst phase in place forward 3.8 N s, backward 2.6;
 # walking 0.2 m/s forward 3.3, backward 3.2), the same sagittal gains and ranges. Each push scenario
 # pushes six times, once per sixth of the step, and at two sizes per direction: a set that survives a
 # large push may fall at a smaller one (a stage b, from #181 with one push per phase forward 4.0 and
@@ -9,7 +9,7 @@
 study: nimbro_op_sim_feedback_push_c
 storage: nimbro_op_sim_feedback_push_c.db   # SQLite next to this file (git-ignored)
 start_config: ../config/nimbro_op_sim.yaml
-feedback: nimbro_op_sim_feedback_push_c_start.yaml
+feedback: nimbro_op_sim_feedback_push_181.yaml
 parameters:
   feedback/hip_pitch/kp:      {low: 0.0, high: 1.0, why: "hip pitch from the fused pitch deviation"}
   feedback/hip_pitch/kd:      {low: 0.0, high: 0.2}

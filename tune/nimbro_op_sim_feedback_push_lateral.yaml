@@ -1,5 +1,5 @@
 # The push-envelope search, lateral stage: on top of the sagittal gains of
-# tune/nimbro_op_sim_feedback_push.yaml's best #181 (tune/nimbro_op_sim_feedback_push_lateral_start.yaml),
+# tune/nimbro_op_sim_feedback_push.yaml's best #181 (tune/nimbro_op_sim_feedback_push_181.yaml),
 # the lateral gains with wider ranges than tune/nimbro_op_sim_feedback_lateral.yaml and derivative gains
 # on the lateral step, the step timing and the arms: six pushes per scenario (once per sixth of the
 # step, as in stage c) to the left and to the right at 3.2 and 3.8 N s (config/feedback_balance.yaml
@@ -8,7 +8,7 @@
 study: nimbro_op_sim_feedback_push_lateral
 storage: nimbro_op_sim_feedback_push_lateral.db   # SQLite next to this file (git-ignored)
 start_config: ../config/nimbro_op_sim.yaml
-feedback: nimbro_op_sim_feedback_push_lateral_start.yaml
+feedback: nimbro_op_sim_feedback_push_181.yaml
 parameters:
   feedback/hip_roll/kp:       {low: 0.0, high: 1.0, why: "hip roll from the fused roll deviation"}
   feedback/hip_roll/kd:       {low: 0.0, high: 0.2}

@@ -42,7 +42,7 @@ def envelope(config, preset, a):
     opts.config, opts.after, opts.max, opts.resolution = config, a.after, a.max, a.resolution
     cfg_args = ['--preset', preset] if preset else []
     cycle = push_bisect.gait_cycle(config, cfg_args)
-    times = [round(a.t0 + k * cycle / a.phases, 3) for k in range(a.phases)]
+    times = push_bisect.push_times(a.t0, cycle, a.phases)
     out = {}
     for d in ('forward', 'backward', 'left', 'right'):
         s = [push_bisect.bisect(d, t, opts, cfg_args)[0] for t in times]

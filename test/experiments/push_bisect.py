@@ -44,6 +44,11 @@ def gait_cycle(config, cfg_args, walk="0,0,0"):
     return 2 * 3.141592653589793 / (step * r.get("time_scale", 1.0) / c.get("nominal_period", 0.01))
 
 
+def push_times(t0, cycle, phases):
+    """The push times [s]: `phases` of them spread over one gait cycle from t0, to the millisecond."""
+    return [round(t0 + k * cycle / phases, 3) for k in range(phases)]
+
+
 def bisect(direction, t_push, a, cfg_args):
     lo, hi = 0.0, a.max
     ok, _ = survives(hi, direction, t_push, a, cfg_args)
@@ -92,7 +97,7 @@ def main():
         (["--feedback", a.feedback] if a.feedback else [])
     if not a.cycle:
         a.cycle = gait_cycle(a.config, cfg_args, a.walk)
-    times = [round(a.t0 + k * a.cycle / a.phases, 3) for k in range(a.phases)]
+    times = push_times(a.t0, a.cycle, a.phases)
     results = {}
     if a.only_max:
         n = ok_n = 0

@@ -21,7 +21,7 @@ import envelope
 import probe
 import push_bisect
 
-FACTORS = {f[0]: f for f in envelope.FACTORS}
+FACTORS = [f[0] for f in envelope.FACTORS]
 
 
 KIDSIZE = ['--urdf', os.path.join(probe.PKG, 'urdf', 'kidsize.urdf'), '--robot', os.path.join(probe.PKG, 'urdf', 'kidsize.yaml'),
@@ -49,8 +49,7 @@ def case_files(case, tmp, config):
 
 def worst_phase(direction, robot_args, feedback, a):
     cfg_args = robot_args + (['--feedback', feedback] if feedback else [])
-    cycle = push_bisect.gait_cycle(a.config, cfg_args)
-    times = [round(a.t0 + k * cycle / a.phases, 3) for k in range(a.phases)]
+    times = push_bisect.push_times(a.t0, push_bisect.gait_cycle(a.config, cfg_args), a.phases)
     survived = [push_bisect.bisect(direction, t, a, cfg_args)[0] for t in times]
     return min(survived), max(survived)
 
@@ -64,36 +63,36 @@ def main():
                     help='comma-separated feedback files compared with open loop')
     a = ap.parse_args()
     a.walk = '0,0,0'
-    feedbacks = [''] + [os.path.abspath(f) for f in a.feedbacks.split(',') if f]
-    for f in feedbacks[1:]:
+    # (walk_probe's --feedback file or '' for open loop, its label)
+    feedbacks = [('', 'open loop')] + [(os.path.abspath(f), os.path.relpath(os.path.abspath(f), probe.PKG))
+                                       for f in a.feedbacks.split(',') if f]
+    for f, _ in feedbacks[1:]:
         if not os.path.isfile(f):
             raise SystemExit("push_transfer: no feedback file '%s'" % f)
     dirs = a.dirs.split(',')
     for d in dirs:
         if d not in push_bisect.DIRS:
             raise SystemExit("push_transfer: unknown direction '%s'" % d)
+    cases = a.cases.split(',')
     rows = []
-    for case in a.cases.split(','):
+    for case in cases:
         tmp = tempfile.mkdtemp(prefix='omni_gait_push_transfer_')
         try:
             robot, config = case_files(case, tmp, a.config)
-            for fb in feedbacks:
+            ca = argparse.Namespace(**dict(vars(a), config=config))
+            for fb, label in feedbacks:
                 for d in dirs:
-                    lo, hi = worst_phase(d, robot, fb, argparse.Namespace(**dict(vars(a), config=config)))
-                    rows.append({'case': case, 'feedback': os.path.relpath(fb, probe.PKG) if fb else 'open loop', 'direction': d, 'worst': lo, 'best': hi})
-                    print('%-12s %-32s %-9s worst %.2f  best %.2f N s' % (case, rows[-1]['feedback'], d, lo, hi), flush=True)
+                    lo, hi = worst_phase(d, robot, fb, ca)
+                    rows.append({'case': case, 'feedback': label, 'direction': d, 'worst': lo, 'best': hi})
+                    print('%-12s %-32s %-9s worst %.2f  best %.2f N s' % (case, label, d, lo, hi), flush=True)
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
+    cell = {(r['case'], r['feedback'], r['direction']): '%.1f (%.1f)' % (r['worst'], r['best']) for r in rows}
     print('\n| robot | feedback | ' + ' | '.join(dirs) + ' |')
     print('|---|---|' + '---|' * len(dirs))
-    for case in a.cases.split(','):
-        for fb in feedbacks:
-            name = os.path.relpath(fb, probe.PKG) if fb else 'open loop'
-            cells = []
-            for d in dirs:
-                r = [x for x in rows if x['case'] == case and x['feedback'] == name and x['direction'] == d][0]
-                cells.append('%.1f (%.1f)' % (r['worst'], r['best']))
-            print('| %s | %s | %s |' % (case, name, ' | '.join(cells)))
+    for case in cases:
+        for _, label in feedbacks:
+            print('| %s | %s | %s |' % (case, label, ' | '.join(cell[case, label, d] for d in dirs)))
     if a.json:
         with open(a.json, 'w') as f:
             json.dump({'args': vars(a), 'rows': rows}, f, indent=1)

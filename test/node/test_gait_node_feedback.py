@@ -14,6 +14,7 @@ import unittest
 import rosgraph
 import rospy
 import rostest
+import yaml
 from rosgraph_msgs.msg import Log
 from sensor_msgs.msg import Imu
 
@@ -78,7 +79,6 @@ class GaitNodeFeedbackTest(unittest.TestCase):
         self.assertEqual(s.feedback_status, GaitState.FEEDBACK_DISABLED)
         self.assertEqual(s.correction_arm_pitch, 0.0)
         self.assertIs(rospy.get_param(NODE + '/feedback/enabled'), False)
-        import yaml
         with open(os.path.join(PKG, 'config', 'feedback_balance.yaml')) as f:
             balance = yaml.safe_load(f)['feedback']   # the file's gains are the tuned general set's
         self.assertEqual(rospy.get_param(NODE + '/feedback/arm_pitch/kp'), balance['arm_pitch']['kp'])
@@ -103,7 +103,6 @@ class GaitNodeFeedbackTest(unittest.TestCase):
         # ~save_feedback_reference writes the learned reference to ~feedback_reference_save (the
         # .test's /tmp file): a reference file (walk_probe --reference, ~feedback_reference) whose
         # cells are the upright cycle (fused pitch about 0) with the confidence ~state reports.
-        import yaml
         from std_srvs.srv import Trigger
         path = rospy.get_param(NODE + '/feedback_reference_save')
         if os.path.exists(path):

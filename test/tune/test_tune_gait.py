@@ -10,6 +10,7 @@
                                   the early stop's rules and score bound
 """
 import csv
+import glob
 import json
 import os
 import re
@@ -533,7 +534,6 @@ class Spec(unittest.TestCase):
     def test_every_shipped_spec_loads(self):
         """The searches kept as records in tune/ (each a YAML map with scenarios) stay valid specs:
         their scenarios, start configs, feedback files and ranges load as tune_gait loads them."""
-        import glob
         tune = load_tune()
         specs = []
         for p in sorted(glob.glob(os.path.join(PKG, 'tune', '*.yaml'))):
@@ -720,7 +720,6 @@ class Spec(unittest.TestCase):
         before it existed);
         the merged servo file scales every servo's value, so the knee role keeps its 4x stiffer
         slope; a factor <= 0 or an unknown servo key is one error naming the field."""
-        import yaml
         from omni_gait.scenario import write_merged_configs
         tune = load_tune()
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_scale_')

@@ -1,4 +1,4 @@
-# tune/nimbro_op_sim_feedback_push.yaml best trial #181 (its sagittal gains; lateral gains from config/feedback_balance.yaml): the start of tune/nimbro_op_sim_feedback_push_lateral.yaml
+# tune/nimbro_op_sim_feedback_push.yaml best trial #181 (its sagittal gains; the lateral ones config/feedback_balance.yaml's): the start of tune/nimbro_op_sim_feedback_push_c.yaml and _push_lateral.yaml
 feedback:
   enabled: true
   imu_timeout: 0.05
