@@ -57,3 +57,7 @@ feedback:
   step_sagittal: {kp: 1.138248579526586, kd: 0.0, dead_band: 0.0, limit: 0.08992344585598859, smoothing: 0.0}
   # swing amplitude of (13), times -gamma(t), from the fused roll deviation; positive gain: a tilt to the right steps further right
   step_lateral: {kp: 1.3305342465203962, kd: 0.0, dead_band: 0.0, limit: 0.03551208662902294, smoothing: 0.0}
+  # capture step: where the swinging leg's foot lands, from the fused pitch deviation, held from its touchdown through its support; positive gain: a forward tilt places the swing foot further forward
+  capture_sagittal: {kp: 0.0, kd: 0.0, dead_band: 0.0, limit: 0.0, smoothing: 0.0}
+  # capture step sideways, from the fused roll deviation, outwards only (a foot never steps across); positive gain: a tilt to the right places the right foot further right
+  capture_lateral: {kp: 0.0, kd: 0.0, dead_band: 0.0, limit: 0.0, smoothing: 0.0}

@@ -64,6 +64,11 @@ struct GaitOutput {
   double blend = 0.0;                     ///< 0 = halt pose, 1 = full pattern [1] (not the hip shift of a start)
   MotionState state = MotionState::kHalted;
   Support support = Support::kDouble;
+  /// Each leg's swing primitive gamma of eq. (11) at its leg phase (1 at lift-off, -1 at
+  /// touchdown) [1], and whether the leg is in its swing (Ct0 <= t < Ct1), for the feedback's
+  /// capture step (feedback.h).
+  std::array<double, 2> swing_gamma{};
+  std::array<bool, 2> swinging{};
   std::uint64_t rejected_inputs = 0;      ///< commands refused so far (non-finite components)
   std::uint64_t rejected_dt = 0;          ///< ticks with a non-finite, negative or too long dt
   std::uint64_t rejected_feedback = 0;    ///< active feedback corrections refused (non-finite values)
@@ -415,7 +420,9 @@ class GaitEngine {
       } else {
         p = haltPosition(c, sigma);
       }
-      if (feedback_on_) applyFeedback(gamma, side == Side::kRight ? sin_tau : -sin_tau, &p);
+      out.swing_gamma[s] = gamma;
+      out.swinging[s] = c.Ct0 <= t && t < c.Ct1;
+      if (feedback_on_) applyFeedback(side, gamma, side == Side::kRight ? sin_tau : -sin_tau, &p);
 
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);
       ArmParams& a = out.arm_params[s];
@@ -501,19 +508,30 @@ class GaitEngine {
   }
 
   /// Adds the feedback's leg corrections (feedback_correction.h) to one leg's Leg Interface
-  /// inputs, times the blend: leg angle + (pitch + gamma step_sagittal, roll - gamma step_lateral),
-  /// foot angle + (common + max(0, -sin t) support). `sin_t`: sin of the leg phase. A correction
+  /// inputs, times the blend: leg angle + (pitch + gamma step_sagittal + w place_pitch_<leg>, roll
+  /// - gamma step_lateral + w place_roll_<leg>) with w = (1 - gamma) / 2, foot angle + (common +
+  /// max(0, -sin t) support). `sin_t`: sin of the leg phase. A correction
   /// that would turn the leg beyond kMaxLegAngle from the trunk axis (where eq. (9) flips) is
   /// shortened to reach it at most (a fixed 12-step bisection; none when the pattern itself is
   /// beyond).
-  void applyFeedback(double gamma, double sin_t, LegParams* p) const {
+  void applyFeedback(Side side, double gamma, double sin_t, LegParams* p) const {
     const FeedbackCorrection& f = feedback_;
     const double blend = motion_.blend();
     const double support = std::max(0.0, -sin_t);
     p->foot_pitch += blend * (f.foot_pitch + support * f.support_foot_pitch);
     p->foot_roll += blend * (f.foot_roll + support * f.support_foot_roll);
-    double d_pitch = blend * (f.leg_pitch + gamma * f.step_sagittal);
-    double d_roll = blend * (f.leg_roll - gamma * f.step_lateral);
+    double d_pitch = f.leg_pitch + gamma * f.step_sagittal;
+    double d_roll = f.leg_roll - gamma * f.step_lateral;
+    // The capture step (only when set: without it the sums stay as they were, bit for bit).
+    const double place_pitch = side == Side::kRight ? f.place_pitch_right : f.place_pitch_left;
+    const double place_roll = side == Side::kRight ? f.place_roll_right : f.place_roll_left;
+    if (place_pitch != 0.0 || place_roll != 0.0) {
+      const double w = 0.5 * (1.0 - gamma);
+      d_pitch += w * place_pitch;
+      d_roll += w * place_roll;
+    }
+    d_pitch *= blend;
+    d_roll *= blend;
     const double min_cos = std::cos(kMaxLegAngle);
     auto inside = [&](double k) {
       return std::cos(p->leg_roll + k * d_roll) * std::cos(p->leg_pitch + k * d_pitch) >= min_cos;

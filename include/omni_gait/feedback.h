@@ -37,6 +37,8 @@
 //       step_timing          phi sin(tau)              phase_rate                         +
 //       step_sagittal        theta                     step_sagittal                      +
 //       step_lateral         phi                       step_lateral                       -
+//       capture_sagittal     theta                     place_pitch_<leg> (capture step)   -
+//       capture_lateral      phi                       place_roll_<leg> (capture step)    -
 //     With a positive gain each action rights the trunk (gait-equations.md: x forward, y left, z
 //     up, rotations right-handed; a forward tilt is theta > 0, a tilt to the right phi > 0):
 //     - arms: a forward tilt moves the hands back (positive arm pitch). The shoulders accelerate
@@ -60,6 +62,18 @@
 //       (12) as if Vx were larger); a tilt to the right steps further right (negative
 //       step_lateral, the swing of (13) as if Vy were smaller). Continuous, like a gait velocity
 //       offset, not latched per step (a latched step would jump at the support exchange).
+//     - capture step: a forward tilt places the swing foot further forward (negative leg pitch of
+//       that leg), a tilt to the right places it further right (negative leg roll), like stepping
+//       onto the capture point: kp e + kd de/dt is, with kd / kp = 1 / omega (omega = sqrt(g / h)
+//       of the linear inverted pendulum), the capture point's offset as an angle about the foot.
+//       Unlike step_*, it moves only the swinging leg: each leg's amplitude follows the channel
+//       while the leg swings (GaitOutput::swinging) and is held from its touchdown through its
+//       support, and the engine applies it times w(t) = (1 - gamma(t)) / 2 (0 at lift-off, 1 at
+//       touchdown, back to 0 over the support: the trunk travels the extra step over that foot;
+//       feedback_correction.h), so the legs never jump. Laterally only outwards (the right foot
+//       further right, the left further left): a foot does not step across the other; falling
+//       towards the other side is step_timing's (the swing leg lands sooner). The held amplitudes
+//       are times the gate like every correction, so they fade with it.
 //  5. faults: no good sample for imu_timeout (default 0.05 s), a non-finite or zero quaternion, a
 //     non-finite rate, or an upside-down trunk (h = -1): the signal is lost, the dropout counter
 //     counts the loss, status is kNoSignal, and the corrections, held at their last values, fade
@@ -265,10 +279,27 @@ class BalanceFeedback {
     FeedbackCorrection out;
     bool any = false;
     for (int k = 0; k < kNumCorrections; ++k) {
+      if (kOutputs[k] < 0) continue;  // the capture step, below
       const double v = gate * kSigns[k] * channels_[k].output();
       out[kOutputs[k]] = v;
       any = any || v != 0.0;
     }
+    // The capture step: each swinging leg's amplitude follows the channels (laterally outwards
+    // only), a supporting leg's is held from its touchdown; times the gate.
+    const double place_x = kSigns[kCaptureX] * channels_[kCaptureX].output();
+    const double place_y = kSigns[kCaptureY] * channels_[kCaptureY].output();
+    for (int s = 0; s < 2; ++s) {
+      if (gait.swinging[s]) {
+        place_[s].x() = place_x;
+        place_[s].y() = s == 0 ? std::min(place_y, 0.0) : std::max(place_y, 0.0);  // right: -y outwards
+      }
+    }
+    out.place_pitch_right = gate * place_[0].x();
+    out.place_roll_right = gate * place_[0].y();
+    out.place_pitch_left = gate * place_[1].x();
+    out.place_roll_left = gate * place_[1].y();
+    any = any || out.place_pitch_right != 0.0 || out.place_roll_right != 0.0 || out.place_pitch_left != 0.0 ||
+          out.place_roll_left != 0.0;
     out.speed_margin = c.correction_speed;
     out.active = any;
 
@@ -295,6 +326,7 @@ class BalanceFeedback {
     active_ = from_ = target_;
     transition_time_ = transition_elapsed_ = 0.0;
     for (FeedbackChannel& ch : channels_) ch.reset();
+    place_[0] = place_[1] = Eigen::Vector2d::Zero();
     fade_ = readiness_ = 0.0;
     have_sample_ = bad_ = had_signal_ = filters_valid_ = have_tau_ = false;
     age_ = since_sample_ = phase_speed_ = last_tau_ = 0.0;
@@ -314,11 +346,14 @@ class BalanceFeedback {
   /// this file) and the FeedbackCorrection value it drives (operator[] index).
   static constexpr Input kInputs[kNumCorrections] = {
       Input::kPitch, Input::kRoll, Input::kPitch, Input::kRoll, Input::kPitch, Input::kRoll,
-      Input::kPitch, Input::kRoll, Input::kLateralToSwing, Input::kPitch, Input::kRoll};
-  static constexpr double kSigns[kNumCorrections] = {1, 1, -1, -1, 1, 1, 1, 1, 1, 1, -1};
+      Input::kPitch, Input::kRoll, Input::kLateralToSwing, Input::kPitch, Input::kRoll, Input::kPitch, Input::kRoll};
+  static constexpr double kSigns[kNumCorrections] = {1, 1, -1, -1, 1, 1, 1, 1, 1, 1, -1, -1, -1};
   // FeedbackCorrection order: leg_pitch 0, leg_roll 1, foot_pitch 2, foot_roll 3, support_foot_pitch
-  // 4, support_foot_roll 5, arm_pitch 6, arm_roll 7, step_sagittal 8, step_lateral 9, phase_rate 10.
-  static constexpr int kOutputs[kNumCorrections] = {6, 7, 0, 1, 2, 3, 4, 5, 10, 8, 9};
+  // 4, support_foot_roll 5, arm_pitch 6, arm_roll 7, step_sagittal 8, step_lateral 9, phase_rate 10;
+  // -1: the capture step, per leg (place_*).
+  static constexpr int kOutputs[kNumCorrections] = {6, 7, 0, 1, 2, 3, 4, 5, 10, 8, 9, -1, -1};
+  static constexpr int kCaptureX = static_cast<int>(Correction::kCaptureSagittal);
+  static constexpr int kCaptureY = static_cast<int>(Correction::kCaptureLateral);
 
   void start(const ValidFeedbackConfig& config) {
     (void)feedbackParams();  // the table is built here, never in a tick
@@ -338,6 +373,7 @@ class BalanceFeedback {
   double transition_time_ = 0.0, transition_elapsed_ = 0.0;
   LimitCycleReference reference_{};
   std::array<FeedbackChannel, kNumCorrections> channels_{};
+  std::array<Eigen::Vector2d, 2> place_{{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}};  // capture step amplitudes (leg angle pitch, roll) per Side, before the gate [rad]
   double fade_ = 0.0, readiness_ = 0.0;
   bool have_sample_ = false;    // a good sample arrived since the start
   bool bad_ = false;            // the last sample was bad

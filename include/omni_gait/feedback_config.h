@@ -3,7 +3,7 @@
 // rosparam loaders and config/feedback.yaml's documentation follow. Plain value structs, no ROS.
 // Everything is off by default: enabled = false and every gain 0.
 //
-// Eleven corrective actions, each a PD controller on the deviation of the trunk's fused angles
+// Thirteen corrective actions, each a PD controller on the deviation of the trunk's fused angles
 // from the learned limit cycle (feedback_channel.h) with its own gains. A positive gain is the
 // righting sense of each (the signs, from gait-equations.md's frames, are in feedback.h):
 //   arm_pitch, arm_roll                  arm angle of both arms (reaction mass)
@@ -12,6 +12,8 @@
 //   support_foot_pitch, support_foot_roll  foot angle of the support foot only
 //   step_timing                          the phase rate (24), from the lateral deviation
 //   step_sagittal, step_lateral          the swing amplitude of (12), (13): step size
+//   capture_sagittal, capture_lateral    the capture step: where the swing foot lands, held from
+//                                        touchdown through that leg's support (each leg its own)
 #pragma once
 
 #include <array>
@@ -37,13 +39,16 @@ enum class Correction : int {
   kStepTiming,
   kStepSagittal,
   kStepLateral,
+  kCaptureSagittal,
+  kCaptureLateral,
 };
-inline constexpr int kNumCorrections = 11;
+inline constexpr int kNumCorrections = 13;
 
 /// Parameter group names of the corrections (rosparam ~feedback/<name>/kp, YAML feedback: <name>:).
 inline constexpr const char* kCorrectionNames[kNumCorrections] = {
     "arm_pitch",   "arm_roll",           "hip_pitch",         "hip_roll",    "ankle_pitch",  "ankle_roll",
-    "support_foot_pitch", "support_foot_roll", "step_timing", "step_sagittal", "step_lateral"};
+    "support_foot_pitch", "support_foot_roll", "step_timing", "step_sagittal", "step_lateral",
+    "capture_sagittal", "capture_lateral"};
 
 /// Gains of one corrective action: u = clamp(kp deadBand(e) + kd de/dt, -limit, limit), then a
 /// first-order low-pass (feedback_channel.h). Units: the output is [rad] (step_timing: [1], a
@@ -95,7 +100,7 @@ struct FeedbackParam {
   }
 };
 
-/// Number of numeric parameters: 9 global ones and 5 gains for each of the 11 corrections.
+/// Number of numeric parameters: 9 global ones and 5 gains for each of the 13 corrections.
 inline constexpr std::size_t kNumFeedbackParams = 9 + 5 * kNumCorrections;
 
 /// The numeric parameters: the global ones, then each correction's kp, kd, dead_band, limit,

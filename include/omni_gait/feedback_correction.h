@@ -11,10 +11,16 @@
 //                        foot_roll  += foot_roll  + s(t) support_foot_roll     (both feet)
 //   arm angle:           pitch += arm_pitch, roll += arm_roll                 (both arms)
 //   phase step (24):     times (1 + phase_rate)
+//   leg angle, one leg:  leg_pitch += w(t) place_pitch_<leg>, leg_roll += w(t) place_roll_<leg>
+//                        (the capture step: each leg's own foot placement)
 // gamma(t) is the leg swing pattern (11) at the leg's phase t, so the step terms change the swing
 // amplitude of (12) and (13) like a gait velocity offset (the foot lands further forward for
 // step_sagittal > 0, further left for step_lateral > 0); s(t) = max(0, -sin t) is the support
 // weight of the leg (1 in mid support, 0 at the support exchanges and in swing).
+// w(t) = (1 - gamma(t)) / 2 is the leg's placement weight: 0 at its lift-off (gamma = 1), 1 at its
+// touchdown (gamma = -1, the end of the swing of (11)), back to 0 along the support's linear gamma:
+// a place_* amplitude moves where this leg's foot lands, and the trunk travels that much further
+// over the foot during the following support (feedback.h holds each amplitude fixed from touchdown).
 #pragma once
 
 #include <cmath>
@@ -41,12 +47,16 @@ struct FeedbackCorrection {
   double step_sagittal = 0.0;     ///< swing amplitude offset, times gamma(t), positive: longer forward step [rad]
   double step_lateral = 0.0;      ///< swing amplitude offset, times -gamma(t), positive: step further left [rad]
   double phase_rate = 0.0;        ///< relative change of the phase step (24), positive: faster steps [1]
+  double place_pitch_right = 0.0;  ///< right leg, times w(t): leg angle pitch offset, positive: foot further back [rad]
+  double place_roll_right = 0.0;   ///< right leg, times w(t): leg angle roll offset, positive: foot further left [rad]
+  double place_pitch_left = 0.0;   ///< left leg, times w(t): leg angle pitch offset [rad]
+  double place_roll_left = 0.0;    ///< left leg, times w(t): leg angle roll offset [rad]
   /// Joint speed allowed beyond each joint's own pattern speed while corrections are active, still
   /// under its physical limit and max_joint_speed (engine.h, continuity guarantee) [rad/s].
   double speed_margin = 0.0;
 
-  /// The offsets, in order (not `active`).
-  static constexpr int kSize = 12;
+  /// The offsets, in order (not `active`); speed_margin is the last.
+  static constexpr int kSize = 16;
   double operator[](int i) const { return (&leg_pitch)[i]; }
   double& operator[](int i) { return (&leg_pitch)[i]; }
 };

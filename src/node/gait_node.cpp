@@ -769,6 +769,10 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   state_msg.correction_phase_rate = fc.phase_rate;
   state_msg.correction_step_sagittal = fc.step_sagittal;
   state_msg.correction_step_lateral = fc.step_lateral;
+  state_msg.correction_place_pitch_right = fc.place_pitch_right;
+  state_msg.correction_place_roll_right = fc.place_roll_right;
+  state_msg.correction_place_pitch_left = fc.place_pitch_left;
+  state_msg.correction_place_roll_left = fc.place_roll_left;
 
   // Open-loop odometry: the smoothed gait velocity in SI, integrated in the plane (midpoint yaw).
   const Eigen::Vector3d v = out.V.cwiseProduct(live.max_velocity);  // [m/s, m/s, rad/s]

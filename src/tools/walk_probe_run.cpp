@@ -386,7 +386,8 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
                  "state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment,"
                  "fused_pitch,fused_roll,ref_pitch,ref_roll,fb_gate,fb_leg_pitch,fb_foot_pitch,fb_step_sagittal,"
                  "fb_leg_roll,fb_foot_roll,fb_support_foot_pitch,fb_support_foot_roll,fb_arm_pitch,fb_arm_roll,"
-                 "fb_step_lateral,fb_phase_rate\n");
+                 "fb_step_lateral,fb_phase_rate,fb_place_pitch_right,fb_place_roll_right,fb_place_pitch_left,"
+                 "fb_place_roll_left\n");
   ErrorStats err_all[2][6], err_walk[2][6];
   std::vector<SegmentResult> results;
   double t = 0, max_tilt = 0, fall_time = -1, halted_since = 0;
@@ -539,7 +540,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
         trace->print(
                      "%.3f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,"
                      "%d,%.4f,%.5f,%.5f,%.4f,%.4f,%.4f,%d,%.5f,%.5f,%.5f,%.5f,%zu,"
-                     "%.5f,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
+                     "%.5f,%.5f,%.5f,%.5f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f\n",
                      t, p.x(), p.y(), p.z(), yaw, tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(),
                      out.legs[0].hip_pitch, gaitAngle(0, 2, st.position[leg_idx[0][2]]), out.legs[0].knee,
                      gaitAngle(0, 3, st.position[leg_idx[0][3]]), static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
@@ -549,7 +550,8 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
                      fb.correction.foot_pitch, fb.correction.step_sagittal, fb.correction.leg_roll,
                      fb.correction.foot_roll, fb.correction.support_foot_pitch, fb.correction.support_foot_roll,
                      fb.correction.arm_pitch, fb.correction.arm_roll, fb.correction.step_lateral,
-                     fb.correction.phase_rate);
+                     fb.correction.phase_rate, fb.correction.place_pitch_right, fb.correction.place_roll_right,
+                     fb.correction.place_pitch_left, fb.correction.place_roll_left);
       }
       if (st.fallen) {
         fell = true;

@@ -62,7 +62,8 @@
 //   state,blend,roll,pitch,vx,vy,wz,walk_in,r_ankle_pitch_cmd,r_ankle_pitch,r_hip_roll_cmd,r_hip_roll,segment,
 //   fused_pitch,fused_roll,ref_pitch,ref_roll,fb_gate,fb_leg_pitch,fb_foot_pitch,fb_step_sagittal,
 //   fb_leg_roll,fb_foot_roll,fb_support_foot_pitch,fb_support_foot_roll,fb_arm_pitch,fb_arm_roll,
-//   fb_step_lateral,fb_phase_rate
+//   fb_step_lateral,fb_phase_rate,fb_place_pitch_right,fb_place_roll_right,fb_place_pitch_left,
+//   fb_place_roll_left
 //   (base_link pose in the world; roll and pitch of the trunk [rad]; vx, vy base_link velocity in
 //   its heading frame [m/s], wz yaw rate [rad/s]; state 0 halted, 1 starting, 2 walking,
 //   3 stopping; walk_in the walk flag given to the engine; segment the index of the --segment;

@@ -80,7 +80,9 @@ bool bitIdentical(const GaitOutput& a, const GaitOutput& b) {
   }
   return same(a.tau, b.tau) && same(a.V.x(), b.V.x()) && same(a.V.y(), b.V.y()) && same(a.V.z(), b.V.z()) &&
          same(a.blend, b.blend) && a.state == b.state && a.support == b.support &&
-         a.rejected_inputs == b.rejected_inputs && a.rejected_dt == b.rejected_dt;
+         a.rejected_inputs == b.rejected_inputs && a.rejected_dt == b.rejected_dt &&
+         same(a.swing_gamma[0], b.swing_gamma[0]) && same(a.swing_gamma[1], b.swing_gamma[1]) &&
+         a.swinging == b.swinging;
 }
 
 }  // namespace
@@ -476,6 +478,108 @@ TEST(FeedbackSigns, ATiltToTheRightStepsFurtherRight) {
   EXPECT_TRUE(seen);
 }
 
+namespace {
+
+/// The capture step's amplitude of one leg in a correction (feedback_correction.h).
+double placePitch(const FeedbackCorrection& f, int s) { return s == 0 ? f.place_pitch_right : f.place_pitch_left; }
+double placeRoll(const FeedbackCorrection& f, int s) { return s == 0 ? f.place_roll_right : f.place_roll_left; }
+
+}  // namespace
+
+TEST(FeedbackSigns, TheEngineReportsEachLegsSwing) {
+  // GaitOutput::swing_gamma is eq. (11) at the leg's phase, swinging its swing window [Ct0, Ct1).
+  GaitEngine e(GaitConfig{}, paperRate());
+  const GaitConfig c;
+  int swings[2] = {0, 0};
+  for (int k = 0; k < 300; ++k) {
+    const GaitOutput o = e.step(0.01, walk(0.3, 0, 0));
+    for (int s = 0; s < 2; ++s) {
+      const double t = legPhase(o.tau, static_cast<Side>(s));
+      EXPECT_EQ(o.swing_gamma[s], swingGamma(c, t));
+      EXPECT_EQ(o.swinging[s], c.Ct0 <= t && t < c.Ct1);
+      swings[s] += o.swinging[s];
+    }
+    EXPECT_FALSE(o.swinging[0] && o.swinging[1]) << "never both legs";
+  }
+  EXPECT_GT(swings[0], 50);
+  EXPECT_GT(swings[1], 50);
+}
+
+TEST(FeedbackSigns, AForwardTiltPlacesTheSwingFootFurtherForwardAndHoldsItThroughSupport) {
+  // capture_sagittal kp 1 on a forward tilt of 0.1 rad: the swinging leg's amplitude is -0.1 (leg
+  // pitch lower: the foot further forward), the engine adds (1 - gamma) / 2 of it to that leg only,
+  // so the foot lands 0.1 rad further forward; the amplitude is held from touchdown through the
+  // support, also when the tilt is gone.
+  Twin t(Correction::kCaptureSagittal, 1.0);
+  for (int k = 0; k < 100; ++k) t.tick(tilted(Ry(0.1)));  // a whole cycle: both legs have stepped
+  bool seen_touchdown = false;
+  for (int k = 0; k < 100; ++k) {
+    const GaitOutput before = t.c;
+    t.tick(tilted(Ry(0.1)));
+    const FeedbackCorrection& f = t.fb.state().correction;
+    for (int s = 0; s < 2; ++s) {
+      EXPECT_NEAR(placePitch(f, s), -0.1, 1e-12);
+      EXPECT_EQ(placeRoll(f, s), 0.0);
+      const double w = 0.5 * (1.0 - t.c.swing_gamma[s]);
+      EXPECT_NEAR(t.c.leg_params[s].leg_pitch - t.o.leg_params[s].leg_pitch, -0.1 * w, 1e-12);
+      EXPECT_EQ(t.c.leg_params[s].leg_roll, t.o.leg_params[s].leg_roll);
+      if (before.swinging[s] && !t.c.swinging[s]) {  // touchdown: nearly the full 0.1 rad further forward
+        EXPECT_LT(t.c.leg_params[s].leg_pitch, t.o.leg_params[s].leg_pitch - 0.097);  // w > 0.977 one tick after
+        seen_touchdown = true;
+      }
+    }
+  }
+  EXPECT_TRUE(seen_touchdown);
+  // Upright again: a supporting leg keeps its amplitude until it lifts, a swinging one follows at once.
+  GaitOutput before = t.c;
+  bool held[2] = {!before.swinging[0], !before.swinging[1]};
+  int held_ticks = 0, followed_ticks = 0;
+  for (int k = 0; k < 100; ++k) {
+    t.tick(tilted(Matrix3d::Identity()));
+    const FeedbackCorrection& f = t.fb.state().correction;
+    for (int s = 0; s < 2; ++s) {
+      if (before.swinging[s]) held[s] = false;  // it lifted: no longer held
+      if (held[s]) {
+        EXPECT_NEAR(placePitch(f, s), -0.1, 1e-12) << k;
+        ++held_ticks;
+      } else if (before.swinging[s]) {
+        EXPECT_EQ(placePitch(f, s), 0.0) << k;
+        ++followed_ticks;
+      }
+      const double w = 0.5 * (1.0 - t.c.swing_gamma[s]);
+      EXPECT_NEAR(t.c.leg_params[s].leg_pitch - t.o.leg_params[s].leg_pitch, placePitch(f, s) * w, 1e-12);
+    }
+    before = t.c;
+  }
+  EXPECT_GT(held_ticks, 5);
+  EXPECT_GT(followed_ticks, 5);
+}
+
+TEST(FeedbackSigns, ATiltToTheRightPlacesTheRightFootFurtherRightButNeverTheLeftAcross) {
+  // capture_lateral kp 1: tilted to the right by 0.1 rad, the right leg's amplitude is -0.1 (leg
+  // roll lower: the foot further right), the left leg's 0 (it would have to step across); tilted to
+  // the left, the mirror.
+  for (const double phi : {0.1, -0.1}) {
+    Twin t(Correction::kCaptureLateral, 1.0);
+    for (int k = 0; k < 100; ++k) t.tick(tilted(Rx(phi)));
+    double outward_seen = 0.0;
+    for (int k = 0; k < 100; ++k) {
+      t.tick(tilted(Rx(phi)));
+      const FeedbackCorrection& f = t.fb.state().correction;
+      const int outer = phi > 0 ? 0 : 1;  // the leg on the side of the tilt
+      EXPECT_NEAR(placeRoll(f, outer), -phi, 1e-12);
+      EXPECT_EQ(placeRoll(f, 1 - outer), 0.0);
+      for (int s = 0; s < 2; ++s) {
+        EXPECT_EQ(placePitch(f, s), 0.0);
+        const double d = t.c.leg_params[s].leg_roll - t.o.leg_params[s].leg_roll;
+        EXPECT_NEAR(d, placeRoll(f, s) * 0.5 * (1.0 - t.c.swing_gamma[s]), 1e-12);
+        if (s == outer) outward_seen = std::max(outward_seen, phi > 0 ? -d : d);
+      }
+    }
+    EXPECT_GT(outward_seen, 0.099) << "at touchdown the whole 0.1 rad outwards";
+  }
+}
+
 TEST(FeedbackSigns, FallingTowardsTheSwingLegStepsFaster) {
   // A tilt to the right while the right leg swings (tau in (0, pi)) speeds the phase up; while the
   // right leg supports (tau in (-pi, 0)) it slows it down.
@@ -596,6 +700,29 @@ TEST(FeedbackFaults, NoSamplesFadeOutWithinOneStepAndBackIn) {
   EXPECT_GT(ticks_to_full, 0);
   EXPECT_LE(ticks_to_full * 0.01, step + 0.01 + 1e-9);
   EXPECT_EQ(t.fb.state().dropouts, 1u);
+}
+
+TEST(FeedbackFaults, TheHeldCaptureStepFadesOutWithTheRest) {
+  // A supporting leg's held capture amplitude is times the gate too: without samples it reaches 0
+  // within one step after the timeout, like every correction, and the engine is open loop again.
+  Twin t(Correction::kCaptureSagittal, 1.0);
+  for (int k = 0; k < 100; ++k) t.tick(tilted(Ry(0.1)));
+  const double step = t.fb.state().step_period;
+  ASSERT_NEAR(t.fb.state().correction.place_pitch_right, -0.1, 1e-12);
+  ASSERT_NEAR(t.fb.state().correction.place_pitch_left, -0.1, 1e-12);
+  int ticks_to_zero = -1;
+  for (int n = 1; n <= 80; ++n) {
+    GaitInput in = walk(t.v.x(), t.v.y(), t.v.z());
+    t.o = t.open.step(0.01, in);
+    in.feedback = t.fb.step(0.01, nullptr, t.c);
+    t.c = t.closed.step(0.01, in);
+    const FeedbackCorrection& f = t.fb.state().correction;
+    if (ticks_to_zero < 0 && f.place_pitch_right == 0.0 && f.place_pitch_left == 0.0) ticks_to_zero = n;
+  }
+  ASSERT_GT(ticks_to_zero, 0);
+  EXPECT_LE(ticks_to_zero * 0.01, 0.05 + step + 0.02 + 1e-9);  // the timeout, then one step
+  EXPECT_FALSE(t.fb.state().correction.active);
+  EXPECT_TRUE(bitIdentical(t.o, t.c));
 }
 
 TEST(FeedbackFaults, ANonFiniteSampleIsAFaultAtOnce) {
@@ -922,7 +1049,11 @@ TEST(FeedbackConfig, ShippedYamlIsOffWithTheBalanceSetsGainsAndListsEveryParamet
     EXPECT_EQ(p.of(c), p.of(balance)) << p.name();
     gains += p.correction >= 0 && std::strcmp(p.key, "limit") == 0 && p.of(c) > 0.0;
   }
-  EXPECT_EQ(gains, kNumCorrections) << "every action of the general set is on (when enabled)";
+  // Every action of the general set is on (when enabled) but the two capture steps, which came after it
+  // (config/feedback_capture.yaml has them).
+  EXPECT_EQ(gains, kNumCorrections - 2) << "every action of the general set is on but the capture step";
+  EXPECT_EQ(c[Correction::kCaptureSagittal].limit, 0.0);
+  EXPECT_EQ(c[Correction::kCaptureLateral].limit, 0.0);
   // Every parameter is written out in the file (with its comment), not left to the defaults.
   const YAML::Node f = YAML::LoadFile(path)["feedback"];
   ASSERT_TRUE(f.IsMap());

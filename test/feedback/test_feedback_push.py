@@ -8,7 +8,8 @@ learned on the way): config/feedback_board.yaml crosses it, open loop falls and
 config/feedback_sagittal.yaml stops in front of it. A 3.2 N s push to the left at the phase where open
 loop is weakest sideways (t = 12.2044 s) fells open loop and feedback_sagittal.yaml (no lateral action)
 and is survived with config/feedback_balance.yaml (its lateral gains; push_bisect.py: it survives 4.6
-N s there, open loop 2.6).
+N s there, open loop 2.6). A 3.8 N s push to the left at t = 12.3065 s fells feedback_balance.yaml and is
+survived with config/feedback_capture.yaml, and not without its capture steps.
 """
 import json
 import os
@@ -91,6 +92,33 @@ class FeedbackPush(unittest.TestCase):
         self.assertTrue(open_loop['fell'], 'open loop survived: the push no longer tests anything')
         self.assertTrue(sagittal['fell'], 'feedback_sagittal.yaml survived: the lateral gains are not what saves it')
         self.assertFalse(balance['fell'], 'feedback_balance.yaml fell at %s s' % balance['fall_time'])
+
+    def test_the_capture_step_survives_a_push_that_fells_the_general_set(self):
+        # A 3.8 N s push to the left at the fourth sixth of the step (t = 12.3065 s; push_bisect.py:
+        # feedback_capture.yaml survives 4.4 N s there, without its capture steps 3.2; walk_probe from 3.6 to 4.2
+        # N s: feedback_balance.yaml and the set without capture steps fall at every one, feedback_capture.yaml
+        # at none).
+        push = ['--segment', '0,0,0,17', '--push', '12.3065,base_link,0,3.8,0,0.05']
+        balance = run('--feedback', os.path.join(PKG, 'config', 'feedback_balance.yaml'), scene=push)
+        capture_file = os.path.join(PKG, 'config', 'feedback_capture.yaml')
+        capture = run('--feedback', capture_file, scene=push)
+        print('left 3.8 N s: balance fell %s at %s s, capture fell %s' % (
+            balance['fell'], balance['fall_time'], capture['fell']))
+        self.assertTrue(balance['fell'], 'feedback_balance.yaml survived: the push no longer tests the capture step')
+        self.assertFalse(capture['fell'], 'feedback_capture.yaml fell at %s s' % capture['fall_time'])
+        # Its capture steps are what saves it: the same set without them falls.
+        fd, no_capture = tempfile.mkstemp(suffix='.yaml')
+        os.close(fd)
+        try:
+            with open(capture_file) as f, open(no_capture, 'w') as g:
+                for line in f:
+                    if line.lstrip().startswith(('capture_sagittal:', 'capture_lateral:')):
+                        line = line.split(':')[0] + ': {kp: 0.0, kd: 0.0, dead_band: 0.0, limit: 0.0, smoothing: 0.0}\n'
+                    g.write(line)
+            without = run('--feedback', no_capture, scene=push)
+        finally:
+            os.unlink(no_capture)
+        self.assertTrue(without['fell'], 'feedback_capture.yaml without its capture steps survived too')
 
 
 if __name__ == '__main__':

@@ -1,0 +1,10 @@
+# Capture-step feedback search (tune/nimbro_op_sim_feedback_capture.yaml): one push forward of 4.6 N s over
+# 0.05 s while stepping in place at phase 3 of 6 of the shipped set's cycle (0.613 s; t = 12.3065 s, after the
+# reference is learned), as test/experiments/push_bisect.py --t0 12 pushes. Open loop survives forward and
+# backward 2.3 N s at their worst phase (issue 15's goal: twice that, 4.6); two sizes, since survival is
+# not monotone in the impulse.
+duration: 17.0000
+commands:
+  - {at: 0.0, walk_in_place: true}
+pushes:
+  - {at: 12.3065, link: base_link, impulse: [4.6, 0, 0], duration: 0.05}
