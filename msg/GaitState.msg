@@ -48,7 +48,7 @@ float64 correction_support_foot_roll   # [rad]
 float64 correction_phase_rate       # step timing: relative change of the phase rate [1]; positive: faster
 float64 correction_step_sagittal    # step size: swing amplitude offset [rad]; positive: longer forward step
 float64 correction_step_lateral     # step size: swing amplitude offset [rad]; positive: step further left
-float64 correction_place_pitch_right  # capture step: right leg angle pitch offset at touchdown [rad] (times (1 - gamma) / 2); positive: foot back
+float64 correction_place_pitch_right  # capture step: right leg's amplitude (followed in swing, held through support; the leg angle gets it times (1 - gamma) / 2) pitch [rad]; positive: foot back
 float64 correction_place_roll_right   # capture step: right leg angle roll offset [rad]; positive: foot left
 float64 correction_place_pitch_left   # capture step: left leg angle pitch offset [rad]
 float64 correction_place_roll_left    # capture step: left leg angle roll offset [rad]

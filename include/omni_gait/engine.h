@@ -421,7 +421,7 @@ class GaitEngine {
         p = haltPosition(c, sigma);
       }
       out.swing_gamma[s] = gamma;
-      out.swinging[s] = c.Ct0 <= t && t < c.Ct1;
+      out.swinging[s] = inSwing(c, t);
       if (feedback_on_) applyFeedback(side, gamma, side == Side::kRight ? sin_tau : -sin_tau, &p);
 
       const ArmParams arm_halt = armHaltPosition(options_.arms, sigma);

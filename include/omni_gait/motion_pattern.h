@@ -43,10 +43,13 @@ inline double legLift(const GaitConfig& c, double t, const Eigen::Vector3d& V) {
   return legLift(c, t, detail::sinPhase(t), V);
 }
 
+/// Whether leg phase t is in the swing of eq. (11), [Ct0, Ct1). t in [-pi, pi).
+inline bool inSwing(const GaitConfig& c, double t) { return c.Ct0 <= t && t < c.Ct1; }
+
 /// Leg swing pattern gamma, eq. (11) as printed: a cosine from +1 to -1 over [Ct0, Ct1), then
 /// linear back to +1 over the rest of the cycle [1]. t in [-pi, pi).
 inline double swingGamma(const GaitConfig& c, double t) {
-  if (c.Ct0 <= t && t < c.Ct1) return detail::cosHalfTurn((t - c.Ct0) / (c.Ct1 - c.Ct0) * kPi);
+  if (inSwing(c, t)) return detail::cosHalfTurn((t - c.Ct0) / (c.Ct1 - c.Ct0) * kPi);
   const double span = kTwoPi - c.Ct1 + c.Ct0;
   if (c.Ct1 <= t) return 2.0 * (t - c.Ct1) / span - 1.0;     // Ct1 <= t < pi
   return 2.0 * (t + kTwoPi - c.Ct1) / span - 1.0;             // -pi <= t < Ct0

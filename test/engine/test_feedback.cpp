@@ -327,10 +327,14 @@ struct Twin {
     cfg[correction].limit = 0.4;
     return cfg;
   }
-  void tick(const ImuSample& s) {
+  /// One tick of both with the IMU sample `s`.
+  void tick(const ImuSample& s) { step(&s); }
+  /// One tick of both without an IMU sample.
+  void noSample() { step(nullptr); }
+  void step(const ImuSample* s) {
     GaitInput in = walk(v.x(), v.y(), v.z());
     o = open.step(0.01, in);
-    in.feedback = fb.step(0.01, &s, c);
+    in.feedback = fb.step(0.01, s, c);
     c = closed.step(0.01, in);
   }
 };
@@ -496,7 +500,7 @@ TEST(FeedbackSigns, TheEngineReportsEachLegsSwing) {
     for (int s = 0; s < 2; ++s) {
       const double t = legPhase(o.tau, static_cast<Side>(s));
       EXPECT_EQ(o.swing_gamma[s], swingGamma(c, t));
-      EXPECT_EQ(o.swinging[s], c.Ct0 <= t && t < c.Ct1);
+      EXPECT_EQ(o.swinging[s], c.Ct0 <= t && t < c.Ct1);  // inSwing(), written out
       swings[s] += o.swinging[s];
     }
     EXPECT_FALSE(o.swinging[0] && o.swinging[1]) << "never both legs";
@@ -637,12 +641,6 @@ struct Faulty : Twin {
     for (int k = 0; k < 20; ++k) tick(tilted(Ry(0.1)));
   }
   double armCorrection() const { return fb.state().correction.arm_pitch; }
-  void noSample() {
-    GaitInput in = walk(v.x(), v.y(), v.z());
-    o = open.step(0.01, in);
-    in.feedback = fb.step(0.01, nullptr, c);
-    c = closed.step(0.01, in);
-  }
 };
 
 }  // namespace
@@ -712,10 +710,7 @@ TEST(FeedbackFaults, TheHeldCaptureStepFadesOutWithTheRest) {
   ASSERT_NEAR(t.fb.state().correction.place_pitch_left, -0.1, 1e-12);
   int ticks_to_zero = -1;
   for (int n = 1; n <= 80; ++n) {
-    GaitInput in = walk(t.v.x(), t.v.y(), t.v.z());
-    t.o = t.open.step(0.01, in);
-    in.feedback = t.fb.step(0.01, nullptr, t.c);
-    t.c = t.closed.step(0.01, in);
+    t.noSample();
     const FeedbackCorrection& f = t.fb.state().correction;
     if (ticks_to_zero < 0 && f.place_pitch_right == 0.0 && f.place_pitch_left == 0.0) ticks_to_zero = n;
   }
