@@ -82,6 +82,7 @@ if(OMNI_GAIT_BUILD_NODE)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
 include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
+include(cmake/lab.cmake)              # lab/: the studies' smoke test
 # After the binding: nodelet's configuration finds Debian's pluginlib, whose ament configuration
 # finds Python 3 (the interpreter only), and a pybind11 found after that would look for Python
 # that way and miss its headers.
@@ -92,9 +93,9 @@ endif()
 install(DIRECTORY include/ DESTINATION ${CATKIN_GLOBAL_INCLUDE_DESTINATION})
 # What the installed programs and launch files read at run time, in the package's share folder as in
 # the source tree ($(find omni_gait)/..., rospack, src/share_dir.h): config/, launch/, urdf/ (rviz/:
-# sim.cmake), and the scenarios of test/scenarios (demo.launch's tour, run_scenario's examples).
+# sim.cmake), and the scenarios of scenarios/ (demo.launch's tour, run_scenario's examples).
 install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-install(DIRECTORY test/scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/scenarios
+install(DIRECTORY scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scenarios
   FILES_MATCHING PATTERN "*.yaml")
 # Not installed, on purpose (catkin_lint would have them installed): the benchmarks bench_engine,
 # bench_sim, bench_node, bench_wakeup, programs for measuring in the devel space (README, "Tests and

@@ -2,8 +2,8 @@
 """bench_tune: tune_gait's throughput with and without early stop, on the same trials.
 
     source scripts/env.sh
-    benchmark/bench_tune.py [--spec tune/nimbro_op_sim_robust_a.yaml]
-                            [--trials-csv tune/results/nimbro_op_sim_robust_a_trials.csv]
+    benchmark/bench_tune.py [--spec lab/studies/gait_robust/nimbro_op_sim_robust_a.yaml]
+                            [--trials-csv lab/studies/gait_robust/records/nimbro_op_sim_robust_a_trials.csv]
                             [--trials 30] [--workers 2] [--rounds 1] [--modes plain,early]
 
 Wall time depends on the machine's load (printed); the CPU seconds per trial (tune_gait, its

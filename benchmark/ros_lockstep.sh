@@ -3,13 +3,13 @@
 # simulation through ROS): run_scenario's real-time factor in each mode of this checkout, and
 # sim_node's split of a control period's wall time (physics, publishing, waiting).
 #   benchmark/ros_lockstep.sh [ROUNDS] [SCENARIO] [BASELINE_CHECKOUT]
-# ROUNDS default 3, SCENARIO default test/scenarios/forward.yaml; BASELINE_CHECKOUT: another built
+# ROUNDS default 3, SCENARIO default scenarios/forward.yaml; BASELINE_CHECKOUT: another built
 # checkout (scripts/setup.sh run in it) whose default mode and in-process backend run in the same
 # rounds, e.g. `git worktree add /tmp/base <commit> && (cd /tmp/base && bash scripts/setup.sh)`.
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 rounds=${1:-3}
-scenario=${2:-test/scenarios/forward.yaml}
+scenario=${2:-scenarios/forward.yaml}
 base=${3:-}
 run() {  # CHECKOUT [run_scenario options]: "(NN.Nx) physics ..., publishing ..., waiting ..."
   local dir=$1 tmp rtf per

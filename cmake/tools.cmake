@@ -28,6 +28,6 @@ if(CATKIN_ENABLE_TESTING)
   add_dependencies(test_check_robot check_robot)
 endif()
 if(CATKIN_ENABLE_TESTING)
-  # The balance feedback against open loop on a push (walk_probe --feedback, config/feedback_sagittal.yaml).
+  # The balance feedback against open loop on a push (walk_probe --feedback, test/fixtures/feedback_sagittal.yaml).
   add_rostest(test/feedback/feedback_push.test DEPENDENCIES walk_probe)
 endif()

@@ -1,14 +1,14 @@
 # Balance feedback, sagittal and lateral (beyond the paper; README "Feedback layer"): the general set.
-# config/feedback_sagittal.yaml's sagittal gains as they are, and the lateral gains tune_gait found on
-# top of them for the shipped gait set on its servos (tune/nimbro_op_sim_feedback_lateral.yaml, best
+# test/fixtures/feedback_sagittal.yaml's sagittal gains as they are, and the lateral gains tune_gait found on
+# top of them for the shipped gait set on its servos (lab/studies/feedback_lateral/nimbro_op_sim_feedback_lateral.yaml, best
 # trial #148 of 150: one push of 2.9 N s per phase to the left and to the right, six phases, forward
-# and sideways walking; records tune/results/nimbro_op_sim_feedback_lateral_*): hip roll (PD), ankle
+# and sideways walking; records lab/studies/feedback_lateral/records/): hip roll (PD), ankle
 # roll, the support foot's roll, the lateral step size, the step timing and arm roll from the fused
 # roll deviation. config/feedback.yaml, the default, is this set switched off (enabled false; every other
 # value the same, tested); load this one to have it on from the start, e.g.
 #   walk_probe --config config/nimbro_op_sim.yaml --feedback config/feedback_balance.yaml ...
 #   <rosparam command="load" ns="gait_node" file="$(find omni_gait)/config/feedback_balance.yaml"/>
-# Measured with config/nimbro_op_sim.yaml in walk_probe (test/experiments/push_bisect.py --t0 12
+# Measured with config/nimbro_op_sim.yaml in walk_probe (lab/experiments/push_bisect.py --t0 12
 # --feedback config/feedback_balance.yaml; the reference is learned in the first ~10 s): the worst push
 # phase while stepping in place survives forward 3.2 N s (open loop 2.3), backward 2.9 (2.3), left 2.9
 # (2.6), right 3.0 (2.5); walking 0.2 m/s forward 3.0 (2.0), backward 2.8 (1.9), left 2.8 (2.4),

@@ -1,14 +1,14 @@
 # Balance feedback with the capture step (beyond the paper; README "Feedback layer"): the push set.
 # tune_gait's best of three searches with the capture step (include/omni_gait/feedback.h: the swinging
 # leg's foot placed from the fused angle deviation, held from touchdown through its support), for the
-# shipped gait set on its servos: sagittal (tune/nimbro_op_sim_feedback_capture.yaml, #225), lateral on
+# shipped gait set on its servos: sagittal (lab/studies/feedback_capture/nimbro_op_sim_feedback_capture.yaml, #225), lateral on
 # top (_capture_lateral.yaml, #162), then both at once (_capture_all.yaml, best trial #116 of 200: one
 # push per phase at six phases, forward 3.8, backward 3.4, left and right 4.0 N s, the backward
-# diagonals 3.6, and forward walking; records tune/results/nimbro_op_sim_feedback_capture*). Load it to
+# diagonals 3.6, and forward walking; records lab/studies/feedback_capture/records/). Load it to
 # have it on, e.g.
 #   walk_probe --config config/nimbro_op_sim.yaml --feedback config/feedback_capture.yaml ...
 #   <rosparam command="load" ns="gait_node" file="$(find omni_gait)/config/feedback_capture.yaml"/>
-# Measured with config/nimbro_op_sim.yaml in walk_probe (test/experiments/push_bisect.py --t0 12
+# Measured with config/nimbro_op_sim.yaml in walk_probe (lab/experiments/push_bisect.py --t0 12
 # --feedback config/feedback_capture.yaml [--walk 0.67,0,0]; the reference is learned in the first
 # ~10 s): the worst push phase while stepping in place survives forward 3.6 N s (open loop 2.3,
 # feedback_balance.yaml 3.2), backward 3.1 (2.3, 2.9), left 3.1 (2.6, 2.9), right 3.2 (2.5, 3.0);

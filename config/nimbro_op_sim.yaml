@@ -1,12 +1,12 @@
 # Gait parameters produced by tune_gait (scripts/tune_gait); gait_node loads this file as it is.
-# spec: tune/nimbro_op_sim_robust_d.yaml (sha256 09e4e9182d30), study 'nimbro_op_sim_robust_d' in sqlite:///tune/nimbro_op_sim_robust_d.db
+# spec: lab/studies/gait_robust/nimbro_op_sim_robust_d.yaml (sha256 09e4e9182d30), study 'nimbro_op_sim_robust_d' in sqlite:///tune/nimbro_op_sim_robust_d.db
 # trials: 40 scored, 0 failed, 0 interrupted; best trial #29, score 0.4538; start config (trial #0) 0.3790
 # scenarios (in-process backend): forward (12 s), backward_full (12 s), backward (10 s), left (10 s), right (10 s), turn_left (8 s), turn_right (8 s), curve (10 s), start_stop_full (16 s), push_forward_twice (12 s), push_backward_twice (12 s), push_left_twice (12 s), push_right_twice (12 s)
 # date: 2026-12-22 15:31 UTC
 # Values not listed in the spec's parameters come from its start_config; each value that differs
 # from Table I (config/dynaped.yaml) says so.
-# The start config is stage c's pick (trial #202 of tune/nimbro_op_sim_robust_c.yaml, 220 trials, 18
-# parameters; tune/nimbro_op_sim_robust_c_pick.yaml has each value's range there): this stage tuned
+# The start config is stage c's pick (trial #202 of lab/studies/gait_robust/nimbro_op_sim_robust_c.yaml, 220 trials, 18
+# parameters; lab/studies/gait_robust/nimbro_op_sim_robust_c_pick.yaml has each value's range there): this stage tuned
 # only C11 and C19, the rest is stage c's, at the 6 significant digits stage c's best.yaml had.
 C1: 0.134529    # Table I 0.02
 C2: 0.0439559   # Table I 0.1

@@ -1,9 +1,9 @@
-# The shipped set of the second robust stage (tune/nimbro_op_sim_robust_b.yaml), tuned with every servo at
+# The shipped set of the second robust stage (lab/studies/gait_robust/nimbro_op_sim_robust_b.yaml), tuned with every servo at
 # compliance slope 32, the knees too: use it with the servo preset 'compliant' (config/servo.yaml),
 # e.g. walk_probe --preset compliant, ~servo_preset:=compliant. config/nimbro_op_sim.yaml was this
-# set until the robot's knees were made stiffer (tune/nimbro_op_sim_robust_c.yaml).
+# set until the robot's knees were made stiffer (lab/studies/gait_robust/nimbro_op_sim_robust_c.yaml).
 # Gait parameters produced by tune_gait (scripts/tune_gait); gait_node loads this file as it is.
-# spec: tune/nimbro_op_sim_robust_b.yaml (sha256 50dd54c5b8d6), study 'nimbro_op_sim_robust_b' in sqlite:///tune/nimbro_op_sim_robust_b.db
+# spec: lab/studies/gait_robust/nimbro_op_sim_robust_b.yaml (sha256 50dd54c5b8d6), study 'nimbro_op_sim_robust_b' in sqlite:///tune/nimbro_op_sim_robust_b.db
 # trials: 100 scored, 0 failed, 0 interrupted; best trial #74, score 0.1780; start config (trial #0) -0.7501
 # scenarios (in-process backend): forward (12 s), backward_full (12 s), backward (10 s), left (10 s), right (10 s), turn_left (8 s), turn_right (8 s), curve (10 s), start_stop_full (16 s), push_forward_twice (12 s), push_backward_twice (12 s), push_left_twice (12 s), push_right_twice (12 s)
 # date: 2026-12-22 03:35 UTC

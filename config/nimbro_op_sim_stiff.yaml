@@ -1,5 +1,5 @@
 # Gait parameters produced by tune_gait (scripts/tune_gait); gait_node loads this file as it is.
-# spec: tune/nimbro_op_sim_stiff.yaml (sha256 b599bad79888), study 'nimbro_op_sim_stiff' in sqlite:///tune/nimbro_op_sim_stiff.db
+# spec: lab/studies/gait_stiff/nimbro_op_sim_stiff.yaml (sha256 b599bad79888), study 'nimbro_op_sim_stiff' in sqlite:///tune/nimbro_op_sim_stiff.db
 # trials: 60 scored, 0 failed, 0 interrupted; best trial #36, score 0.3737; start config (trial #0) 0.0647
 # scenarios (in-process backend): forward (12 s), backward_full (12 s), backward (10 s), left (10 s), right (10 s), turn_left (8 s), turn_right (8 s), curve (10 s), start_stop_full (16 s), push_forward_twice (12 s), push_backward_twice (12 s), push_left_twice (12 s), push_right_twice (12 s)
 # date: 2026-12-22 04:21 UTC

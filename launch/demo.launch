@@ -11,7 +11,7 @@
      package must be installed). -->
 <launch>
   <arg name="gui" default="false" doc="start RViz"/>
-  <arg name="tour" default="$(find omni_gait)/test/scenarios/demo_tour.yaml" doc="scenario (commands and pushes only)"/>
+  <arg name="tour" default="$(find omni_gait)/scenarios/demo_tour.yaml" doc="scenario (commands and pushes only)"/>
   <arg name="config" default="$(find omni_gait)/config/nimbro_op_sim.yaml" doc="gait parameters"/>
   <arg name="report" default="/tmp/omni_gait_demo_tour.json" doc="JSON report of the tour"/>
   <arg name="trajectory" default="/tmp/omni_gait_demo_tour.csv" doc="the trunk's path, CSV t,x,y,z,yaw,tilt"/>

@@ -23,7 +23,7 @@ run() {
   fi
 }
 for cfg in "" "--config $SRC/config/dynaped.yaml" "--config $SRC/config/nimbro_op_sim.yaml" \
-           "--config $SRC/config/nimbro_op_sim_hand.yaml"; do
+           "--config $SRC/config/nimbro_op_sim_compliant.yaml"; do
   for v in 0,0,0 1,0,0 -1,0,0 0,1,0 0,-1,0 0,0,1 0.5,0.2,-0.3 1,1,1 -0.7,0.4,0.9; do
     # shellcheck disable=SC2086
     {

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The walking demo on the built workspace (scripts/main.sh builds it first): launch/demo.launch
 # (simulator and gait node, lock-stepped, faster than real time, on a master of its own) with
-# run_tour:=false, the scripted tour (test/scenarios/demo_tour.yaml) run here with run_scenario
+# run_tour:=false, the scripted tour (scenarios/demo_tour.yaml) run here with run_scenario
 # --attach, printing progress and ending with the tour's summary table; then the launch is stopped
 # quietly, like Ctrl-C (its output is in $ROS_HOME/omni_gait_demo_launch.log), so the summary stays
 # the last lines. Exit status: the tour's (0 when it ran, fallen or not). Arguments tour:=FILE,
@@ -22,7 +22,7 @@ source "$ws/devel/setup.bash"
 set -u
 port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI=http://127.0.0.1:$port
-tour=$repo/test/scenarios/demo_tour.yaml
+tour=$repo/scenarios/demo_tour.yaml
 report=/tmp/omni_gait_demo_tour.json
 trajectory=/tmp/omni_gait_demo_tour.csv
 launch_args=()

@@ -1,4 +1,4 @@
-// The package's folder of run-time files (config/, urdf/, launch/, test/scenarios/) for the programs
+// The package's folder of run-time files (config/, urdf/, launch/, scenarios/) for the programs
 // whose defaults are there: sim_node, walk_probe, bench_sim. No ROS. Never a path compiled in: an
 // installed program must not read the source tree, which may be gone or hold another version.
 //  1. Installed: the program is <prefix>/lib/omni_gait/NAME and its files are in

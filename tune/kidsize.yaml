@@ -24,17 +24,17 @@ parameters:
 calibrate: [x, y, phi]
 min_max_velocity: {x: 0.1, y: 0.06, phi: 0.5}
 scenarios:
-  - {file: ../test/scenarios/forward.yaml, duration: 12}
-  - {file: ../test/scenarios/backward.yaml, duration: 10}
-  - {file: ../test/scenarios/left.yaml, duration: 10}
-  - {file: ../test/scenarios/right.yaml, duration: 10}
-  - {file: ../test/scenarios/turn_left.yaml, duration: 8}
-  - {file: ../test/scenarios/turn_right.yaml, duration: 8}
-  - {file: scenarios/start_stop_full.yaml}
-  - {file: ../test/scenarios/kidsize/push_forward.yaml}
-  - {file: ../test/scenarios/kidsize/push_backward.yaml}
-  - {file: ../test/scenarios/kidsize/push_left.yaml}
-  - {file: ../test/scenarios/kidsize/push_right.yaml}
+  - {file: ../scenarios/forward.yaml, duration: 12}
+  - {file: ../scenarios/backward.yaml, duration: 10}
+  - {file: ../scenarios/left.yaml, duration: 10}
+  - {file: ../scenarios/right.yaml, duration: 10}
+  - {file: ../scenarios/turn_left.yaml, duration: 8}
+  - {file: ../scenarios/turn_right.yaml, duration: 8}
+  - {file: ../scenarios/start_stop_full.yaml}
+  - {file: ../scenarios/kidsize/push_forward.yaml}
+  - {file: ../scenarios/kidsize/push_backward.yaml}
+  - {file: ../scenarios/kidsize/push_left.yaml}
+  - {file: ../scenarios/kidsize/push_right.yaml}
 objective: {speed: 1.0, overshoot: 0.5, fall: 3.0, tilt: 0.5, heading: 0.5}
 trials: 120
 workers: 1

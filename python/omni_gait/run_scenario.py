@@ -85,7 +85,7 @@ def main(argv):
                     '--nodes nodelets, gait_node then keeps its own threads (as nodelets-threaded), at whose pace '
                     'rosbag record keeps up')
     ap.add_argument('--feedback', help='balance feedback parameters: a file with a feedback: map '
-                    '(config/feedback_sagittal.yaml), closed loop in both backends as gait_node with them '
+                    '(config/feedback_balance.yaml), closed loop in both backends as gait_node with them '
                     '(default: the gait config\'s own feedback map, if any; none: open loop)')
     ap.add_argument('--reference', help='a limit-cycle reference recorded by walk_probe --save-reference: the '
                     'balance feedback starts with it instead of learning it first (both backends; needs the '

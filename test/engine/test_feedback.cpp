@@ -1064,11 +1064,11 @@ TEST(FeedbackConfig, ShippedYamlIsOffWithTheBalanceSetsGainsAndListsEveryParamet
   EXPECT_TRUE(loadConfigYaml(path, &g, &a, &error)) << error;
 }
 
-// config/feedback_board_recorded.yaml is config/feedback_board.yaml with the reference frozen
-// (learn_strides 0), for its recorded reference config/feedback_board_reference.yaml: every other
+// test/fixtures/feedback_board_recorded.yaml is test/fixtures/feedback_board.yaml with the reference frozen
+// (learn_strides 0), for its recorded reference test/fixtures/feedback_board_reference.yaml: every other
 // parameter the same, and that reference loads.
 TEST(FeedbackConfig, TheBoardsRecordedSetIsTheBoardSetFrozen) {
-  const std::string dir = std::string(OMNI_GAIT_SOURCE_DIR) + "/config/";
+  const std::string dir = std::string(OMNI_GAIT_SOURCE_DIR) + "/test/fixtures/";
   FeedbackConfig board, recorded;
   std::string error;
   ASSERT_TRUE(loadFeedbackYaml(dir + "feedback_board.yaml", &board, &error)) << error;

@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """The feedback layer buys something (issue 15): stepping in place with config/nimbro_op_sim.yaml, a
 forward trunk push of 2.6 N s at t = 12 s (the reference has been learned by then) fells the
-open-loop gait and is survived with config/feedback_sagittal.yaml (measured with push_bisect.py:
+open-loop gait and is survived with test/fixtures/feedback_sagittal.yaml (measured with push_bisect.py:
 open loop falls from 2.5 N s at this phase, the feedback survives 3.1). With config/feedback.yaml
 (off) the closed-loop run is the open loop's, bit for bit. The 2 cm board 2 m ahead (the reference
-learned on the way): config/feedback_board.yaml crosses it, open loop falls and
-config/feedback_sagittal.yaml stops in front of it. A 3.2 N s push to the left at the phase where open
+learned on the way): test/fixtures/feedback_board.yaml crosses it, open loop falls and
+test/fixtures/feedback_sagittal.yaml stops in front of it. A 3.2 N s push to the left at the phase where open
 loop is weakest sideways (t = 12.2044 s) fells open loop and feedback_sagittal.yaml (no lateral action)
 and is survived with config/feedback_balance.yaml (its lateral gains; push_bisect.py: it survives 4.6
 N s there, open loop 2.6). A 3.8 N s push to the left at t = 12.3065 s fells feedback_balance.yaml and is
@@ -56,7 +56,7 @@ def run(*extra, scene=PUSH):
 class FeedbackPush(unittest.TestCase):
     def test_a_push_that_fells_open_loop_is_survived_with_feedback(self):
         open_loop = run()
-        closed = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'))
+        closed = run('--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml'))
         print('open loop: fell %s at %.2f s; feedback: fell %s, confidence %.2f' % (
             open_loop['fell'], open_loop['fall_time'], closed['fell'], closed['feedback']['confidence']))
         self.assertTrue(open_loop['fell'], 'the open-loop gait survived the push: the test no longer tests anything')
@@ -71,8 +71,8 @@ class FeedbackPush(unittest.TestCase):
             self.assertEqual(off[k], open_loop[k], k)
 
     def test_the_board_set_crosses_the_2cm_board(self):
-        board_set = run('--feedback', os.path.join(PKG, 'config', 'feedback_board.yaml'), scene=BOARD)
-        general = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'), scene=BOARD)
+        board_set = run('--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_board.yaml'), scene=BOARD)
+        general = run('--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml'), scene=BOARD)
         open_loop = run(scene=BOARD)
         x = {k: r['final_pose']['x'] for k, r in (('board', board_set), ('sagittal', general), ('open', open_loop))}
         print('final x: %s; open loop fell %s at %s s' % (x, open_loop['fell'], open_loop['fall_time']))
@@ -85,7 +85,7 @@ class FeedbackPush(unittest.TestCase):
     def test_a_side_push_is_survived_with_the_lateral_gains(self):
         side = ['--segment', '0,0,0,17', '--push', '12.2044,base_link,0,3.2,0,0.05']
         open_loop = run(scene=side)
-        sagittal = run('--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml'), scene=side)
+        sagittal = run('--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml'), scene=side)
         balance = run('--feedback', os.path.join(PKG, 'config', 'feedback_balance.yaml'), scene=side)
         print('side push: open loop fell %s, sagittal fell %s, balance fell %s' % (
             open_loop['fell'], sagittal['fell'], balance['fell']))

@@ -25,7 +25,7 @@ import omni_gait
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
 CONFIG = os.path.join(PKG, 'config', 'nimbro_op_sim.yaml')
-FEEDBACK = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
+FEEDBACK = os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml')
 URDF = os.path.join(PKG, 'urdf', 'omni_gait.urdf')
 SIM = os.path.join(PKG, 'config', 'sim.yaml')
 SERVO = os.path.join(PKG, 'config', 'servo.yaml')

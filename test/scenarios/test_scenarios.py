@@ -28,6 +28,7 @@ import unittest
 
 HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
+SCENARIOS = os.path.join(PKG, 'scenarios')   # the scenario library
 RUNNER = os.path.join(PKG, 'scripts', 'run_scenario')
 SHORT = 6.5          # simulated seconds of each walking scenario in the test: 2 s in place, 4.5 s walking
 MIN_RATIO = 0.7      # achieved / calibrated speed of the command, steady part of the segment
@@ -86,7 +87,7 @@ class Walk(unittest.TestCase):
     def check(self, name, axis, commanded):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_walk_')
         report = os.path.join(tmp, name + '.json')
-        p, wall = run(os.path.join(HERE, name + '.yaml'), report, '--duration', str(SHORT))
+        p, wall = run(os.path.join(SCENARIOS, name + '.yaml'), report, '--duration', str(SHORT))
         self.assertEqual(p.returncode, 0, 'run_scenario %s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
         with open(report) as f:
             r = json.load(f)
@@ -135,7 +136,7 @@ class Walk(unittest.TestCase):
         steady = {}
         for name in ('backward', 'backward_compliant_knees'):
             report = os.path.join(tmp, name + '.json')
-            p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process',
+            p, _ = run(os.path.join(SCENARIOS, name + '.yaml'), report, '--in-process',
                        '--config', os.path.join(PKG, 'config', 'nimbro_op_sim_compliant.yaml'))
             self.assertEqual(p.returncode, 0, '%s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
             with open(report) as f:
@@ -163,14 +164,14 @@ class Walk(unittest.TestCase):
 
     def test_three_degree_slopes_up_and_down_in_process(self):
         """The feedback issue's slope: 0.2 m/s for 30 s up and down a 3 degree slope (the gravity
-        turned, floor_tilt_y), open loop and with config/feedback_sagittal.yaml (whose IMU sees the
+        turned, floor_tilt_y), open loop and with test/fixtures/feedback_sagittal.yaml (whose IMU sees the
         slope): no fall, and at least 80 % of the commanded speed along the slope."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_slope_')
         for name in ('slope_up', 'slope_down'):
-            for fb in ([], ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]):
+            for fb in ([], ['--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml')]):
                 with self.subTest(scenario=name, feedback=bool(fb)):
                     report = os.path.join(tmp, name + '.json')
-                    p, _ = run(os.path.join(HERE, name + '.yaml'), report, '--in-process', *fb)
+                    p, _ = run(os.path.join(SCENARIOS, name + '.yaml'), report, '--in-process', *fb)
                     self.assertEqual(p.returncode, 0, '%s failed:\n%s\n%s' % (name, p.stdout, p.stderr))
                     with open(report) as f:
                         r = json.load(f)
@@ -210,11 +211,11 @@ class Walk(unittest.TestCase):
 
     def test_second_robot_survives_pushes_scaled_by_mass(self):
         """The KidSize robot stepping in place survives the 1.5 N s goal scaled by its mass (0.7 N s
-        for 3.0 kg, test/scenarios/kidsize/push_*.yaml) in all four directions, in-process."""
+        for 3.0 kg, scenarios/kidsize/push_*.yaml) in all four directions, in-process."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_kidsize_push_')
         for d in ('forward', 'backward', 'left', 'right'):
             report = os.path.join(tmp, d + '.json')
-            p, _ = run(os.path.join(HERE, 'kidsize', 'push_%s.yaml' % d), report, *KIDSIZE_WALK)
+            p, _ = run(os.path.join(SCENARIOS, 'kidsize', 'push_%s.yaml' % d), report, *KIDSIZE_WALK)
             self.assertEqual(p.returncode, 0, 'run_scenario failed:\n%s\n%s' % (p.stdout, p.stderr))
             with open(report) as f:
                 r = json.load(f)
@@ -228,7 +229,7 @@ class Walk(unittest.TestCase):
 class Determinism(unittest.TestCase):
     def test_same_report_twice_in_parallel(self):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_det_')
-        scenario = os.path.join(HERE, 'determinism.yaml')
+        scenario = os.path.join(SCENARIOS, 'determinism.yaml')
         env = dict(os.environ)
         env['PATH'] = '/usr/bin:' + env.get('PATH', '')
         procs, reports = [], []
@@ -274,7 +275,7 @@ class Determinism(unittest.TestCase):
             rs = []
             for mode in ('nodelets', 'nodelets-threaded'):
                 report = os.path.join(tmp, '%s.%s.json' % (name, mode))
-                p, _ = run(os.path.join(HERE, name), report, '--nodes', mode)
+                p, _ = run(os.path.join(SCENARIOS, name), report, '--nodes', mode)
                 self.assertEqual(p.returncode, 0, '%s --nodes %s failed:\n%s\n%s' % (name, mode, p.stdout, p.stderr))
                 with open(report) as f:
                     r = json.load(f)
@@ -329,7 +330,7 @@ class Backends(unittest.TestCase):
     motion (measured: the ground truth agrees to 5e-6 m per tick, push included)."""
 
     def test_in_process_matches_ros(self):
-        self.compare(os.path.join(HERE, 'determinism.yaml'), [])
+        self.compare(os.path.join(SCENARIOS, 'determinism.yaml'), [])
 
     def test_kidsize_in_process_matches_ros(self):
         """The second robot (non-canonical names, reversed axes, zero offsets) by the same arguments in
@@ -365,8 +366,8 @@ class Backends(unittest.TestCase):
         stamped t, the sample walk_probe feeds. Through ROS twice: the same trajectory to the last
         digit. Bad --feedback files: one line."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_feedback_')
-        scenario = os.path.join(HERE, 'push_forward.yaml')
-        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_sagittal.yaml')]
+        scenario = os.path.join(SCENARIOS, 'push_forward.yaml')
+        fb = ['--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml')]
         paths, gap = self.trajectories(scenario, tmp, (('ros_ol', []), ('ros_fb', fb), ('ros_fb2', fb),
                                                        ('ip_ol', ['--in-process']), ('ip_fb', fb + ['--in-process'])))
         d = {k: gap(*k) for k in (('ros_ol', 'ip_ol'), ('ros_fb', 'ip_fb'), ('ros_ol', 'ros_fb'), ('ip_ol', 'ip_fb'))}
@@ -391,7 +392,7 @@ class Backends(unittest.TestCase):
         self.assertIn('--feedback: no such file', p.stderr)
 
     def test_recorded_reference_in_both_backends(self):
-        """--reference FILE (config/feedback_board_reference.yaml, recorded by walk_probe
+        """--reference FILE (test/fixtures/feedback_board_reference.yaml, recorded by walk_probe
         --save-reference): gait_node loads it (~feedback_reference) and walk_probe --reference, so
         the corrections act from the first steps instead of after the reference is learned (about
         12 s): the walk moves away from the run without it (by more than 1 cm), and the backends
@@ -399,9 +400,9 @@ class Backends(unittest.TestCase):
         references: one line (run_scenario: a missing file, the feedback off; walk_probe and
         gait_node: a malformed file)."""
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_reference_')
-        scenario = os.path.join(PKG, 'tune', 'scenarios', 'feedback_board_2cm.yaml')   # the board not reached in 8 s
-        fb = ['--feedback', os.path.join(PKG, 'config', 'feedback_board_recorded.yaml'), '--duration', '8']
-        ref = ['--reference', os.path.join(PKG, 'config', 'feedback_board_reference.yaml')]
+        scenario = os.path.join(PKG, 'test', 'fixtures', 'feedback_board_2cm.yaml')   # the board not reached in 8 s
+        fb = ['--feedback', os.path.join(PKG, 'test', 'fixtures', 'feedback_board_recorded.yaml'), '--duration', '8']
+        ref = ['--reference', os.path.join(PKG, 'test', 'fixtures', 'feedback_board_reference.yaml')]
         _, gap = self.trajectories(scenario, tmp, (('ros_ref', fb + ref), ('ip_ref', fb + ref + ['--in-process']),
                                                    ('ip', fb + ['--in-process'])))
         print('largest xy difference per tick [m]: ros_ref-ip_ref %.3g, ip-ip_ref %.3g' % (
@@ -598,7 +599,7 @@ class Malformed(unittest.TestCase):
     def test_cpu_must_be_one_of_this_process(self):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
         for value, text in (('x', 'expected auto, off or a CPU number'), ('100000', 'not one of the CPUs')):
-            p, wall = run(os.path.join(HERE, 'forward.yaml'), os.path.join(tmp, 'r.json'), '--cpu', value, timeout=30.0)
+            p, wall = run(os.path.join(SCENARIOS, 'forward.yaml'), os.path.join(tmp, 'r.json'), '--cpu', value, timeout=30.0)
             lines = [l for l in p.stderr.splitlines() if l.strip()]
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertEqual(len(lines), 1, lines)
@@ -641,7 +642,7 @@ class Malformed(unittest.TestCase):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_bad_')
         for extra, text in ((['--in-process', '--bag', os.path.join(tmp, 'b.bag')], '--bag records the ROS topics'),
                             (['--bag', tmp], 'is a directory')):
-            p, wall = run(os.path.join(HERE, 'forward.yaml'), os.path.join(tmp, 'r.json'), *extra, timeout=30.0)
+            p, wall = run(os.path.join(SCENARIOS, 'forward.yaml'), os.path.join(tmp, 'r.json'), *extra, timeout=30.0)
             lines = [l for l in p.stderr.splitlines() if l.strip()]
             self.assertEqual(p.returncode, 2, p.stderr)
             self.assertEqual(len(lines), 1, lines)

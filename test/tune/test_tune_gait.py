@@ -27,7 +27,7 @@ HERE = os.path.dirname(os.path.realpath(__file__))
 PKG = os.path.dirname(os.path.dirname(HERE))
 TUNE = os.path.join(PKG, 'scripts', 'tune_gait')
 # A set that walks in the simulator's physics and stays as it is (the robust search's start config).
-START = os.path.join(PKG, 'tune', 'nimbro_op_sim_robust_start.yaml')
+START = os.path.join(PKG, 'test', 'fixtures', 'nimbro_op_sim_robust_start.yaml')
 
 
 def env():
@@ -344,7 +344,7 @@ class Resume(unittest.TestCase):
 
 
 GOOD = {'study': 'bad', 'start_config': START, 'parameters': {'C17': {'low': 0.03, 'high': 0.05}},
-        'scenarios': [{'file': os.path.join(PKG, 'test', 'scenarios', 'forward.yaml'), 'duration': 4}],
+        'scenarios': [{'file': os.path.join(PKG, 'scenarios', 'forward.yaml'), 'duration': 4}],
         'trials': 2, 'verify': 'none', 'output': 'out'}
 
 
@@ -438,7 +438,7 @@ class Spec(unittest.TestCase):
         d = dict(GOOD, scenarios=[{'file': push}])
         open_loop = tune.load_spec(write(os.path.join(tmp, 'ol.yaml'), d), none)
         closed = tune.load_spec(write(os.path.join(tmp, 'fb.yaml'), dict(
-            d, feedback=os.path.join(PKG, 'config', 'feedback_sagittal.yaml'))), none)
+            d, feedback=os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml'))), none)
         params = tune.start_values(closed)
         self.assertTrue(tune.trial_config(closed, params)['feedback']['enabled'])
         self.assertNotIn('feedback', tune.trial_config(open_loop, params))
@@ -464,8 +464,8 @@ class Spec(unittest.TestCase):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_ref_')
         push = push_scenario(tmp)
         none = tune.no_overrides()
-        ref = os.path.join(PKG, 'config', 'feedback_board_reference.yaml')
-        d = dict(GOOD, scenarios=[{'file': push}], feedback=os.path.join(PKG, 'config', 'feedback_board_recorded.yaml'))
+        ref = os.path.join(PKG, 'test', 'fixtures', 'feedback_board_reference.yaml')
+        d = dict(GOOD, scenarios=[{'file': push}], feedback=os.path.join(PKG, 'test', 'fixtures', 'feedback_board_recorded.yaml'))
         learning = tune.load_spec(write(os.path.join(tmp, 'learn.yaml'), d), none)
         recorded = tune.load_spec(write(os.path.join(tmp, 'ref.yaml'), dict(d, reference=ref)), none)
         params = tune.start_values(recorded)
@@ -496,7 +496,7 @@ class Spec(unittest.TestCase):
         tmp = tempfile.mkdtemp(prefix='omni_gait_test_tune_gains_')
         push = push_scenario(tmp)
         none = tune.no_overrides()
-        fb = os.path.join(PKG, 'config', 'feedback_sagittal.yaml')
+        fb = os.path.join(PKG, 'test', 'fixtures', 'feedback_sagittal.yaml')
         gains = {'feedback/hip_pitch/kp': {'low': 0.0, 'high': 1.0}, 'feedback/learn_strides': {'low': 5.0, 'high': 40.0}}
         d = dict(GOOD, scenarios=[{'file': push}], feedback=fb, parameters=gains)
         spec = tune.load_spec(write(os.path.join(tmp, 'spec.yaml'), d), none)
@@ -531,20 +531,16 @@ class Spec(unittest.TestCase):
     def test_not_yaml(self):
         self.bad(lambda s, t: None, 'YAML', raw='parameters: [1, 2\n')
 
-    def test_every_shipped_spec_loads(self):
-        """The searches kept as records in tune/ (each a YAML map with scenarios) stay valid specs:
-        their scenarios, start configs, feedback files and ranges load as tune_gait loads them."""
+    def test_the_worked_spec_loads(self):
+        """The worked tuning spec of the product (tune/kidsize.yaml, the second robot's search) stays a
+        valid spec: its scenarios, start config and ranges load as tune_gait loads them. (The studies'
+        specs in lab/ are loaded by lab's own smoke test, lab/test_lab.py.)"""
         tune = load_tune()
-        specs = []
-        for p in sorted(glob.glob(os.path.join(PKG, 'tune', '*.yaml'))):
-            with open(p) as f:
-                raw = yaml.safe_load(f)
-            if isinstance(raw, dict) and 'scenarios' in raw:
-                specs.append(p)
-                s = tune.load_spec(p, tune.no_overrides())
-                self.assertTrue(s['scenarios'], p)
-        self.assertIn(os.path.join(PKG, 'tune', 'nimbro_op_sim.yaml'), specs)
-        self.assertIn(os.path.join(PKG, 'tune', 'nimbro_op_sim_feedback_push_c.yaml'), specs)
+        specs = sorted(glob.glob(os.path.join(PKG, 'tune', '*.yaml')))
+        self.assertEqual(specs, [os.path.join(PKG, 'tune', 'kidsize.yaml')])
+        s = tune.load_spec(specs[0], tune.no_overrides())
+        self.assertEqual(len(s['scenarios']), 11)
+        self.assertTrue(all(os.path.isfile(e['file']) for e in s['scenarios']))
 
     def test_robot_without_its_description(self):
         # The second robot's URDF with the canonical names: check_robot's line with the names to write.
@@ -738,17 +734,6 @@ class Spec(unittest.TestCase):
         self.assertTrue(all(0.5 <= f <= 2.0 for f in factors))
         self.assertEqual(len(set(factors)), 3)
         self.assertEqual(a[:2], [b[0], dict(b[1], servo_scale={})])   # a robot's factors come after its other draws
-        # Without servo_scale the draws are the ones before it existed: stage b's pick
-        # (tune/results/nimbro_op_sim_robust_b_summary.json) drew these robots.
-        with open(os.path.join(PKG, 'tune', 'results', 'nimbro_op_sim_robust_b_summary.json')) as f:
-            best = json.load(f)['best']
-        spec_b = {'randomize': {'draws': 3, 'include_nominal': True, 'seed': 7, 'servo_scale': {},
-                                'servo': {'compliance_slope': [22, 48], 'latency': [0.004, 0.014], 'backlash': [0.003, 0.009]},
-                                'voltage': [12.0, 14.8], 'sim': {'mu': [0.45, 1.1]}, 'floor_tilt': 0.01745,
-                                'masses': 0.12, 'trunk_com': 0.01}}
-        keys = ('name', 'servo', 'servo_scale', 'sim', 'urdf_edit')
-        self.assertEqual([{k: r.get(k) for k in keys} for r in tune.draw_robots(spec_b, best['params'])],
-                         [{k: r.get(k) for k in keys} for r in best['scenarios']['_robots']])
         # The merged servo file of a robot: the knees (config/servo.yaml's role, slope 8) and every
         # other servo (32) times the factor.
         sc = tune.robot_scenario(scaled['scenarios'][0]['scenario'], b[1])

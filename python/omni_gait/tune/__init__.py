@@ -2,7 +2,7 @@
 Ct1 and max_velocity.
 
 Each trial writes the start config with the trial's parameters, runs every scenario of the spec
-(the walking issue's scenario files, test/scenarios/) with run_scenario's in-process backend
+(the walking issue's scenario files, scenarios/) with run_scenario's in-process backend
 (walk_probe: engine and simulator core in one process, the same URDF, servo model and command
 mapping as the ROS nodes) or through ROS (backend: ros), and scores the reports. Open loop: the
 simulator's ground truth only scores the trial, it never reaches the gait.

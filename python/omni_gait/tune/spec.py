@@ -8,10 +8,10 @@ Spec (YAML; relative paths are relative to the spec file):
                                          #   --urdf, --robot, --servo-config (which override them)
     storage: tune.db                     # SQLite file, or a database URL (sqlite:///F, postgresql://...)
     start_config: ../config/nimbro_op_sim.yaml
-    feedback: ../config/feedback_sagittal.yaml   # optional: every trial closed loop with this feedback: map
+    feedback: ../config/feedback_balance.yaml    # optional: every trial closed loop with this feedback: map
                                          #   (as run_scenario --feedback); its parameters can then be
                                          #   searched as feedback/<action>/<gain>, feedback/<global>
-    reference: ../config/feedback_board_reference.yaml   # optional, with the feedback on: every trial's
+    reference: my_reference.yaml   # optional, with the feedback on: every trial's
                                          #   feedback starts from this recorded limit-cycle reference
                                          #   (as run_scenario --reference; walk_probe --save-reference)
     parameters:                          # the search space: any of C1-C27, Ct0, Ct1, nominal_period,
@@ -19,7 +19,7 @@ Spec (YAML; relative paths are relative to the spec file):
       C25: {low: 0.06, high: 0.1, why: "..."}   # optional log: true, step: S, why (into the output)
     notes: {C8: "why the start config's C8 differs from Table I"}   # optional, into the output
     scenarios:
-      - {file: ../test/scenarios/forward.yaml, duration: 12, weight: 1}   # duration, weight optional
+      - {file: ../scenarios/forward.yaml, duration: 12, weight: 1}   # duration, weight optional
     servo: {preset: stiff}               # optional: servo overrides of every scenario (and calibration)
     objective: {speed: 1.0, overshoot: 0.5, fall: 3.0, tilt: 0.5, heading: 0.5}   # all optional
     randomize:                           # optional: score every trial on several simulated robots
@@ -231,7 +231,7 @@ def load_spec(path, overrides):
                             'feedback/<action>/<gain>, feedback/<global>)' % (w, ', '.join(MAXV_KEYS)))
         if name in fb_ranges and not feedback_on(start):
             raise SpecError('%s: a feedback parameter is searched with the feedback off: give feedback: FILE '
-                            '(a feedback: map with enabled: true, config/feedback_sagittal.yaml)' % w)
+                            '(a feedback: map with enabled: true, config/feedback_balance.yaml)' % w)
         if not isinstance(b, dict):
             raise SpecError('%s: expected {low: L, high: H}, got %r' % (w, b))
         for k in b:

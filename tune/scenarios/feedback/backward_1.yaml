@@ -1,8 +1,0 @@
-# Feedback search (tune/nimbro_op_sim_feedback_phases.yaml): one backward push of 2.6 N s over 0.05 s while
-# stepping in place at phase 1 of 6 of a cycle (t = 12.1062 s, after the reference is learned), as
-# test/experiments/push_bisect.py --t0 12 pushes; the hand-picked gains survive 2.5 N s at their worst phase.
-duration: 17.1062
-commands:
-  - {at: 0.0, walk_in_place: true}
-pushes:
-  - {at: 12.1062, link: base_link, impulse: [-2.6, 0, 0], duration: 0.05}

@@ -1,9 +1,0 @@
-# Push-envelope feedback search (tune/nimbro_op_sim_feedback_push.yaml): one push forward of 3.8 N s over
-# 0.05 s while stepping in place at phase 1 of 6 of the shipped set's cycle (0.613 s; t = 12.1022 s, after the
-# reference is learned), as test/experiments/push_bisect.py --t0 12 pushes; open loop survives forward and
-# backward 2.3 N s at their worst phase, left 2.6, right 2.5 (the issue's goal: twice that).
-duration: 17.1022
-commands:
-  - {at: 0.0, walk_in_place: true}
-pushes:
-  - {at: 12.1022, link: base_link, impulse: [3.8, 0, 0], duration: 0.05}
