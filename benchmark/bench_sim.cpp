@@ -49,7 +49,8 @@ void command(omni_gait_sim::Simulator* s, const omni_gait::GaitOutput& o, const 
 }
 
 Result run(omni_gait_sim::Simulator* s, bool stepping, double seconds, double vx) {
-  omni_gait::GaitConfig cfg;  // Table I with the step height and timing of shared/notes/feasibility.md
+  // Table I with the step height and timing of docs/equations.md, "Feasibility facts".
+  omni_gait::GaitConfig cfg;
   if (stepping) {
     cfg.C8 = 0.12;
     cfg.C9 = 0.048;

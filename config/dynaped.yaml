@@ -1,7 +1,7 @@
 # Table I of Missura and Behnke (2013), verbatim: the gait parameters of the robot Dynaped.
 # Units: eta-type values are leg extension [1]; angles [rad]; C22-C27 are per nominal control
 # cycle T0 (nominal_period, not in Table I: this project's assumption of 100 Hz, see
-# shared/gait-equations.md).
+# docs/equations.md, "Control Interface").
 C1: 0.02        # Halt Position Leg Extension
 C2: 0.1         # Halt Position Leg Roll Angle
 C3: 0.02        # Halt Position Leg Pitch Angle

@@ -23,7 +23,8 @@
 #   dead_band deviation the P term ignores (subtracted, continuous) [rad], [0, 0.5]
 #   limit     saturation of the output [rad] (step_timing: [1]); 0 = the action is off, [0, 0.5]
 #   smoothing time constant of the output's first-order low-pass [s]; 0 = none, [0, 1]
-# A positive gain is each action's righting sense (signs: gait-equations.md frames, feedback.h).
+# A positive gain is each action's righting sense (signs: docs/equations.md, "Frames and signs";
+# feedback.h).
 feedback:
   enabled: false            # true: gait_node subscribes to imu (sensor_msgs/Imu) and corrects
   imu_timeout: 0.05         # [s] no good imu sample for longer than this: dropout, corrections fade out within one step

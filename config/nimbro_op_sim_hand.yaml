@@ -5,7 +5,7 @@
 # Found by hand with walk_probe (src/tools/walk_probe.cpp) in issue 5, before walk_probe used the
 # URDF's joint limits as gait_node does; the start config of tune_gait's search
 # (tune/nimbro_op_sim.yaml), whose result is config/nimbro_op_sim.yaml.
-C8: 0.12        # Constant Step Height (Table I 0.3): 0.3 x 0.44 m legs lifts the foot ~20 cm and throws the robot over; shared/notes/feasibility.md
+C8: 0.12        # Constant Step Height (Table I 0.3): 0.3 x 0.44 m legs lifts the foot ~20 cm and throws the robot over; docs/equations.md, "Feasibility facts"
 C9: 0.048       # Proportional Step Height (Table I 0.12): scaled with C8 (0.4 x C8, as in Table I)
 C10: 0.12       # Sagittal Swing Amplitude Fwd (Table I 0.17): shorter steps at the higher step rate below
 C11: 0.08       # Sagittal Swing Amplitude Bwd (Table I 0.12): 0.12 falls backward within 3 s

@@ -18,8 +18,8 @@ bool walk_in_place          # stepping on the spot requested while the command i
 uint64 rejected_inputs      # commands refused so far (NaN, inf, absurd values)
 # Balance feedback (include/omni_gait/feedback.h; off by default: feedback_status FEEDBACK_DISABLED
 # and the corrections 0, after a fade of one step when it is switched off live; the measurements
-# then keep the last imu sample's values, 0 if none came). Signs as gait-equations.md: x forward,
-# y left, z up.
+# then keep the last imu sample's values, 0 if none came). Signs as docs/equations.md, "Frames and
+# signs": x forward, y left, z up.
 uint8 FEEDBACK_DISABLED=0
 uint8 FEEDBACK_OK=1
 uint8 FEEDBACK_NO_SIGNAL=2

@@ -29,7 +29,7 @@ parameters:
   C26: {low: 0.0, high: 0.02, why: "step frequency per unit forward velocity"}
 calibrate: [x, y, phi]               # per trial: max_velocity = its speed at gait velocity 1
 notes:
-  C8: "0.3 x 0.44 m legs lift the foot ~20 cm and throw the robot over (shared/notes/feasibility.md)"
+  C8: "0.3 x 0.44 m legs lift the foot ~20 cm and throw the robot over (docs/equations.md, Feasibility facts)"
   C9: "scaled with C8"
   C10: "shorter steps at the higher step rate"
   C11: "0.12 falls backward within 3 s"

@@ -4,9 +4,9 @@
 Run with Debian's interpreter:  /usr/bin/python3 urdf/make_urdf.py  (the .urdf files are committed).
 Only the standard library is used.
 
-Frames and signs (shared/gait-equations.md): base_link is the trunk, REP 103 (x forward, y left,
-z up). Its origin is the HIP CENTRE: the midpoint between the two hip roll/pitch axis
-intersections. The gait's zero pose ("straight pose" below) is straight legs parallel to the
+Frames and signs (docs/equations.md, "Frames and signs"): base_link is the trunk, REP 103 (x
+forward, y left, z up). Its origin is the HIP CENTRE: the midpoint between the two hip roll/pitch
+axis intersections. The gait's zero pose ("straight pose" below) is straight legs parallel to the
 trunk, soles parallel to the trunk, arms hanging. The engine's axes in the trunk frame, in that
 pose: hip_yaw +z, hip_roll +x, hip_pitch +y, knee +y, ankle_pitch +y, ankle_roll +x,
 shoulder_pitch +y, shoulder_roll +x, elbow +y. The hip yaw axis passes through the roll/pitch

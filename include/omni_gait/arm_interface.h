@@ -4,7 +4,8 @@
 //
 // Built like the Leg Interface: an arm extension folds the elbow while the shoulder-to-hand
 // direction keeps the arm angle. Joint order: shoulder pitch, shoulder roll, elbow. Signs as in
-// gait-equations.md: positive pitch puts the hand behind the shoulder, positive roll to the left.
+// docs/equations.md, "Frames and signs": positive pitch puts the hand behind the shoulder,
+// positive roll to the left.
 #pragma once
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // The gait configuration: C1-C27, Ct0, Ct1 of the paper's Table I and the nominal control cycle T0.
 //
 // Missura and Behnke, "Self-stable Omnidirectional Walking with Compliant Joints" (2013), Table I;
-// shared/gait-equations.md, "Control Interface" (T0). Plain value struct, no ROS, no allocation.
+// docs/equations.md, "Control Interface" (T0). Plain value struct, no ROS, no allocation.
 #pragma once
 
 #include <array>
@@ -29,9 +29,10 @@ struct GaitConfig {
   double C18 = 0.0, C19 = 0.0, C20 = -0.07;
   // Control Interface, eqs. (20)-(24).
   double C21 = 3.5, C22 = 0.0085, C23 = 0.01, C24 = 0.009, C25 = 0.09, C26 = 0.008, C27 = 0.0;
-  // Not in Table I: the control cycle that C22-C27 are given for (gait-equations.md).
+  // Not in Table I: the control cycle that C22-C27 are given for (docs/equations.md, "Control
+  // Interface").
   double T0 = 0.01;
-  // Not in the paper (beyond the paper, gait-equations.md "Start and stop"): the start from the
+  // Not in the paper (beyond the paper, docs/equations.md, "Start and stop"): the start from the
   // halt pose (start_stop.h). Entered at tau = 0 from standing, the paper's pattern lifts the
   // right foot while its hip swing (17) is already ~57 % into its wave and the trunk has not moved
   // over the left foot. Defaults found with walk_probe and config/nimbro_op_sim.yaml (every

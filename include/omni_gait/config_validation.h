@@ -56,8 +56,9 @@ inline ConfigError validateValue(const ParamInfo& p, double value) {
 
 /// Validates a whole GaitConfig: each value in its range, then the relations
 /// C6 <= C1 (the push must not overstretch the leg, Sec. III-B2), C1 + C8 + C9 <= 1 (eta stays
-/// in [0, 1], Sec. III-A), 0 <= Ct0 < Ct1 < pi (eqs. (11), (15)-(16), gait-equations.md), and a
-/// phase step (24) that is positive and at most pi/2 per T0 at every gait velocity in [-1, 1]^3.
+/// in [0, 1], Sec. III-A), 0 <= Ct0 < Ct1 < pi (eqs. (11), (15)-(16), docs/equations.md, "Motion
+/// Pattern"), and a phase step (24) that is positive and at most pi/2 per T0 at every gait velocity
+/// in [-1, 1]^3.
 inline ConfigError validate(const GaitConfig& c) {
   for (const ParamInfo& p : gaitParams()) {
     ConfigError e = validateValue(p, c.*(p.member));

@@ -1,9 +1,9 @@
 // Control Interface, eqs. (20)-(25): bounds and smooths the gait velocity target and maintains
 // the motion phase. Real-time safe: no allocation, fixed cost.
 //
-// Rate independence (gait-equations.md): C22-C27 are given per nominal control cycle T0; at a
-// tick of length dt they are scaled by dt / T0, so the motion in seconds does not depend on the
-// control rate.
+// Rate independence (docs/equations.md, "Control Interface"): C22-C27 are given per nominal
+// control cycle T0; at a tick of length dt they are scaled by dt / T0, so the motion in seconds
+// does not depend on the control rate.
 #pragma once
 
 #include <Eigen/Core>

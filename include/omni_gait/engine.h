@@ -1,5 +1,5 @@
 // The gait engine: Control Interface -> Motion Pattern -> Leg / Arm Interface -> joint limits,
-// in one real-time safe step(dt, input). Adds what the paper leaves open (gait-equations.md,
+// in one real-time safe step(dt, input). Adds what the paper leaves open (docs/equations.md,
 // "Beyond the paper"): a smooth start from and stop into the halt pose, slewed live parameter
 // changes, an arm interface, per-joint limits, and rejection of non-finite input.
 //

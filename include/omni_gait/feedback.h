@@ -8,7 +8,7 @@
 // the same core do that with fused angles (Allgeuer and Behnke, Humanoids 2016, arXiv:1809.10712:
 // "angular deviations from expected" fed to independent corrective actions, one of them timing).
 // This layer follows that structure; its equations and signs are this project's own, from
-// gait-equations.md's frames.
+// docs/equations.md, "Frames and signs".
 //
 // One tick (the node and walk_probe call it just before GaitEngine::step):
 //   GaitOutput out = ...;                                  // the engine's previous output
@@ -39,8 +39,9 @@
 //       step_lateral         phi                       step_lateral                       -
 //       capture_sagittal     theta                     place_pitch_<leg> (capture step)   -
 //       capture_lateral      phi                       place_roll_<leg> (capture step)    -
-//     With a positive gain each action rights the trunk (gait-equations.md: x forward, y left, z
-//     up, rotations right-handed; a forward tilt is theta > 0, a tilt to the right phi > 0):
+//     With a positive gain each action rights the trunk (docs/equations.md, "Frames and signs":
+//     x forward, y left, z up, rotations right-handed; a forward tilt is theta > 0, a tilt to the
+//     right phi > 0):
 //     - arms: a forward tilt moves the hands back (positive arm pitch). The shoulders accelerate
 //       the arms backwards, their reaction pitches the trunk back, and the arms' mass moves
 //       behind; a tilt to the right moves the hands to the left, the same way in roll.

@@ -5,7 +5,7 @@
 //
 // Thirteen corrective actions, each a PD controller on the deviation of the trunk's fused angles
 // from the learned limit cycle (feedback_channel.h) with its own gains. A positive gain is the
-// righting sense of each (the signs, from gait-equations.md's frames, are in feedback.h):
+// righting sense of each (the signs, from docs/equations.md's frames, are in feedback.h):
 //   arm_pitch, arm_roll                  arm angle of both arms (reaction mass)
 //   hip_pitch, hip_roll                  leg angle of both legs
 //   ankle_pitch, ankle_roll              foot angle of both feet

@@ -4,7 +4,7 @@
 // Real-time safe.
 //
 // Where each term goes (engine.h, GaitEngine::step; all of them times the engine's start/stop
-// blend, so the halt pose stays exact; signs as gait-equations.md, "Frames and signs"):
+// blend, so the halt pose stays exact; signs as docs/equations.md, "Frames and signs"):
 //   leg angle  (hip):    leg_pitch += leg_pitch + gamma(t) step_sagittal
 //                        leg_roll  += leg_roll  - gamma(t) step_lateral        (both legs)
 //   foot angle (ankle):  foot_pitch += foot_pitch + s(t) support_foot_pitch

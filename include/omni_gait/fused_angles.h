@@ -12,7 +12,7 @@
 // AIS-Bonn/matlab_octave_rotations_lib). Unlike Euler angles they have no gimbal lock near
 // upright, and sin^2 theta + sin^2 phi <= 1. The fused yaw is not needed here and not computed.
 //
-// Signs in this project's frame (gait-equations.md, "Frames and signs"; REP 103): a forward tilt
+// Signs in this project's frame (docs/equations.md, "Frames and signs"; REP 103): a forward tilt
 // (the trunk's nose down: a positive rotation about y) has theta > 0; a tilt to the right (a
 // positive rotation about x, the left side up) has phi > 0. An IMU quaternion (sensor_msgs/Imu
 // orientation: the IMU frame in the world) is R.

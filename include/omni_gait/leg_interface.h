@@ -1,7 +1,7 @@
 // Leg Interface, eqs. (1)-(9): abstract leg parameters (extension, leg angle, foot angle) to the
 // six joint targets of one leg. Real-time safe: no allocation, fixed cost.
 //
-// Conventions (gait-equations.md, "Frames and signs"): trunk frame x forward, y left, z up;
+// Conventions (docs/equations.md, "Frames and signs"): trunk frame x forward, y left, z up;
 // angles right-handed; zero = straight leg parallel to the trunk, foot orthogonal to the leg.
 // Joint order from the hip: hip yaw, hip roll, hip pitch, knee, ankle pitch, ankle roll.
 #pragma once
@@ -64,8 +64,9 @@ inline LegTrig legTrig(const LegParams& in) {
   return t;
 }
 
-/// Eq. (9) as restated by gait-equations.md [departs]: the leg angles (roll, pitch), re-expressed
-/// in the hip frame yawed by the leg yaw, so that a yaw turns the foot about its own centre.
+/// Eq. (9) as restated by docs/equations.md, "Leg Interface" [departs]: the leg angles (roll,
+/// pitch), re-expressed in the hip frame yawed by the leg yaw, so that a yaw turns the foot about
+/// its own centre.
 /// Leg direction v = (-sin p, sin r cos p, -cos r cos p); v' = Rz(-yaw) v;
 /// pitch' = asin(-v'x), roll' = atan2(v'y, -v'z). From the angles' sines and cosines `t`;
 /// writes pitch' and roll' [rad].
@@ -90,7 +91,7 @@ inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_o
   yawedLegAngles(legTrig(p), roll_out, pitch_out);
 }
 
-/// Leg Interface, eqs. (1)-(9) of the paper as restated by gait-equations.md, with the sines
+/// Leg Interface, eqs. (1)-(9) of the paper as restated by docs/equations.md, with the sines
 /// and cosines of the leg angles given (`t` = legTrig(in)).
 ///
 /// Equal links (thigh == shank): lambda = acos(1 - eta) (2), with eta clamped to [0, 1];
@@ -98,10 +99,10 @@ inline void yawedLegAngles(double roll, double pitch, double yaw, double* roll_o
 /// ankle_pitch = foot_pitch - pitch' - lambda (7), ankle_roll = foot_roll - roll' (8), with
 /// (pitch', roll') from eq. (9) [departs], see yawedLegAngles().
 ///
-/// Unequal links a = thigh, b = shank (gait-equations.md): hip-to-ankle distance
-/// d = (a + b)(1 - eta), clamped to [|a - b|, a + b]; the thigh makes the angle alpha with the
-/// hip-ankle line and the shank the angle beta (law of cosines, evaluated as atan2 of the
-/// triangle's area for precision), so that the ankle stays on the leg axis:
+/// Unequal links a = thigh, b = shank (docs/equations.md, "Unequal thigh and shank"):
+/// hip-to-ankle distance d = (a + b)(1 - eta), clamped to [|a - b|, a + b]; the thigh makes the
+/// angle alpha with the hip-ankle line and the shank the angle beta (law of cosines, evaluated
+/// as atan2 of the triangle's area for precision), so that the ankle stays on the leg axis:
 /// hip_pitch = pitch' - alpha, knee = alpha + beta, ankle_pitch = foot_pitch - pitch' - beta.
 /// For a == b this is the branch above exactly (alpha = beta = lambda).
 inline LegJoints legInterface(const LegParams& in, const LegTrig& t, const LegGeometry& geo) {

@@ -1,7 +1,7 @@
 // Motion Pattern, eqs. (10)-(19): phase-dependent motion primitives summed into the Leg
 // Interface's parameters, plus the arm swing (beyond the paper). Real-time safe, fixed cost.
 //
-// Everything here follows shared/gait-equations.md, "Motion Pattern"; departures from the print
+// Everything here follows docs/equations.md, "Motion Pattern"; departures from the print
 // are marked [departs]. V = (Vx, Vy, Vphi) is the smoothed gait velocity of eqs. (21)-(23),
 // tau the motion phase in [-pi, pi), t the leg phase (legPhase()), sigma the leg sign (+1 left).
 #pragma once

@@ -20,7 +20,8 @@ inline double wrapPhase(double tau) {
   return w;
 }
 
-/// Leg sign sigma: +1 for the left leg, -1 for the right leg (gait-equations.md).
+/// Leg sign sigma: +1 for the left leg, -1 for the right leg (docs/equations.md, "Frames and
+/// signs").
 enum class Side : int { kRight = 0, kLeft = 1 };
 
 /// sigma of eqs. (13)-(14) and the halt position: +1 left, -1 right.

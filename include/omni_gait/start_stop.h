@@ -1,4 +1,4 @@
-// Start and stop (beyond the paper, gait-equations.md "Beyond the paper"): the state machine
+// Start and stop (beyond the paper, docs/equations.md, "Start and stop"): the state machine
 // that takes the Control Interface (21)-(25) from standing into walking and back, and the blend
 // between the halt pose and the full pattern. Real-time safe: no allocation, fixed cost.
 //

@@ -1,4 +1,4 @@
-// An independent, deliberately plain re-implementation of shared/gait-equations.md for the tests:
+// An independent, deliberately plain re-implementation of docs/equations.md for the tests:
 // written from the equations page, not from the library's code (rotation matrices for eq. (9),
 // explicit case tables), so that both must agree to round-off on any input.
 #pragma once

@@ -222,7 +222,8 @@ TEST(Continuity, AFastPatternIsPlayedSlowerInsteadOfClamped) {
 // within 0.02 rad at every tick (start, walk, direction changes, stop) and the swing foot moves in
 // the commanded direction: the leg moves together, no joint is clamped alone.
 TEST(Continuity, AKneeLimitKeepsTheSoleFlatAndTheSwingDirection) {
-  GaitConfig c;  // Table I with flat feet and the feasibility note's step height and frequency
+  GaitConfig c;  // Table I with flat feet and the step height and frequency of docs/equations.md,
+                 // "Feasibility facts"
   c.C4 = 0.0;
   c.C5 = 0.0;
   c.C8 = 0.12;
@@ -272,7 +273,8 @@ TEST(Continuity, AKneeLimitKeepsTheSoleFlatAndTheSwingDirection) {
 // but on the ticks where the continuity limiter shortens its step), the sole stays parallel to the trunk within 0.02 rad and the swing foot never moves backward
 // while walking forward. The same limit applied joint by joint tilts the sole beyond 0.02 rad.
 TEST(Continuity, PositionLimitsActInLegSpaceNotJointByJoint) {
-  GaitConfig c;  // as the knee speed test: flat feet, the feasibility note's step height and frequency
+  GaitConfig c;  // as the knee speed test: flat feet, the step height and frequency of
+                 // docs/equations.md, "Feasibility facts"
   c.C4 = 0.0;
   c.C5 = 0.0;
   c.C8 = 0.12;

@@ -1,4 +1,4 @@
-// Control Interface, eqs. (20)-(25) (gait-equations.md, "Control Interface").
+// Control Interface, eqs. (20)-(25) (docs/equations.md, "Control Interface").
 #include <gtest/gtest.h>
 
 #include <cmath>

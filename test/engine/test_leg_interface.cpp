@@ -1,4 +1,4 @@
-// Leg Interface, eqs. (1)-(9) (gait-equations.md, "Leg Interface"): hand-computed values, the
+// Leg Interface, eqs. (1)-(9) (docs/equations.md, "Leg Interface"): hand-computed values, the
 // yaw-about-the-foot intent, unequal links, clamping.
 #include <gtest/gtest.h>
 
@@ -53,7 +53,8 @@ TEST(LegInterface, HandComputedWithYaw) {
 }
 
 TEST(LegInterface, SmallAngleFormOfEq9IsRotationByPlusYaw) {
-  // gait-equations.md: pitch' ~ p cos(yaw) - r sin(yaw), roll' ~ p sin(yaw) + r cos(yaw).
+  // docs/equations.md, "Leg Interface": pitch' ~ p cos(yaw) - r sin(yaw),
+  // roll' ~ p sin(yaw) + r cos(yaw).
   const double r = 1e-4, p = -2e-4, yaw = 0.7;
   double roll2, pitch2;
   yawedLegAngles(r, p, yaw, &roll2, &pitch2);

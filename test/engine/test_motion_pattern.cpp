@@ -1,4 +1,4 @@
-// Motion Pattern, eqs. (10)-(19) (gait-equations.md, "Motion Pattern"): each primitive against
+// Motion Pattern, eqs. (10)-(19) (docs/equations.md, "Motion Pattern"): each primitive against
 // hand-computed values, continuity, and the intent checks that fix the sign conventions.
 #include <gtest/gtest.h>
 

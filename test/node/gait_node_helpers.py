@@ -1,6 +1,6 @@
 """Shared helpers of the gait node's rostests: a monitor of the node's outputs, condition waits,
 the start of a node under use_sim_time, and the halt pose computed from the gait parameters
-(gait-equations.md, Leg Interface)."""
+(docs/equations.md, "Leg Interface")."""
 import collections
 import math
 import threading
