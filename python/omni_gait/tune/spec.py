@@ -160,23 +160,8 @@ def no_overrides(**given):
     return argparse.Namespace(**dict({k: None for k in OVERRIDE_KEYS}, **given))
 
 
-def load_spec(path, overrides):
-    raw = read_yaml(path, 'the spec')
-    if not isinstance(raw, dict):
-        raise SpecError('expected a mapping of %s' % ', '.join(TOP_KEYS))
-    for k in raw:
-        if k not in TOP_KEYS:
-            raise SpecError('%s: unknown field (allowed: %s)' % (k, ', '.join(TOP_KEYS)))
-    base = os.path.dirname(os.path.abspath(path))
-    pkg = package_dir()
-    s = {'spec_path': os.path.abspath(path), 'pkg': pkg, 'fall': fall_criteria(pkg)}
-    with open(path, 'rb') as f:
-        s['spec_sha'] = hashlib.sha256(f.read()).hexdigest()[:12]
-    s['study'] = raw.get('study', os.path.splitext(os.path.basename(path))[0])
-    if not isinstance(s['study'], str) or not s['study']:
-        raise SpecError('study: expected a name, got %r' % (s['study'],))
-    s['storage'] = storage_url(base, overrides.storage or raw.get('storage', s['study'] + '.db'),
-                               '--storage' if overrides.storage else 'storage')
+def _load_start(raw, base, s):
+    """start_config, and the spec's feedback map and recorded reference on it: s['start_config'], s['start'], s['feedback']."""
     if 'start_config' not in raw:
         raise SpecError('start_config: missing (the gait config the search starts from)')
     s['start_config'] = _path(base, raw['start_config'], 'start_config')
@@ -204,7 +189,11 @@ def load_spec(path, overrides):
             raise SpecError('reference: the balance feedback is off (give feedback: FILE, a feedback: map with '
                             'enabled: true)')
         start['feedback_reference'] = path   # gait_node's ~feedback_reference, walk_probe --reference
-    # The robot: the spec's urdf, robot, servo_config (relative to the spec), the command line's on top.
+    return start
+
+
+def _load_robot(raw, base, overrides, s, pkg):
+    """The robot: the spec's urdf, robot, servo_config (relative to the spec), the command line's on top."""
     files = {}
     for key, opt in (('urdf', 'urdf'), ('robot', 'robot'), ('servo_config', 'servo_config')):
         cli = getattr(overrides, opt, None)
@@ -216,6 +205,9 @@ def load_spec(path, overrides):
     except ScenarioError as e:
         raise SpecError(str(e))
 
+
+def _load_parameters(raw, s, start):
+    """The searched parameters: s['ranges'], s['feedback_ranges'], s['parameters']."""
     ranges = param_ranges()
     s['ranges'] = ranges
     fb_ranges = param_ranges('--feedback-param-ranges')   # feedback/<name>: searched closed loop only
@@ -225,47 +217,55 @@ def load_spec(path, overrides):
         raise SpecError('parameters: expected a non-empty mapping NAME: {low, high}')
     s['parameters'] = {}
     for name, b in params.items():
-        w = 'parameters.%s' % name
-        if name not in ranges and name not in MAXV_KEYS and name not in fb_ranges:
-            raise SpecError('%s: unknown parameter (known: C1-C27, Ct0, Ct1, nominal_period, %s, '
-                            'feedback/<action>/<gain>, feedback/<global>)' % (w, ', '.join(MAXV_KEYS)))
-        if name in fb_ranges and not feedback_on(start):
-            raise SpecError('%s: a feedback parameter is searched with the feedback off: give feedback: FILE '
-                            '(a feedback: map with enabled: true, config/feedback_balance.yaml)' % w)
-        if not isinstance(b, dict):
-            raise SpecError('%s: expected {low: L, high: H}, got %r' % (w, b))
-        for k in b:
-            if k not in ('low', 'high', 'log', 'step', 'why'):
-                raise SpecError('%s.%s: unknown field (allowed: low, high, log, step, why)' % (w, k))
-        for k in ('low', 'high'):
-            if k not in b:
-                raise SpecError('%s.%s: missing' % (w, k))
-        lo, hi = _num(b['low'], w + '.low'), _num(b['high'], w + '.high')
-        if not lo < hi:
-            raise SpecError('%s: low must be below high, got [%g, %g]' % (w, lo, hi))
-        if name in ranges or name in fb_ranges:
-            rlo, rhi, lo_open, hi_open = (ranges.get(name) or fb_ranges[name])[:4]
-            rng = '%s%g, %g%s' % ('(' if lo_open else '[', rlo, rhi, ')' if hi_open else ']')
-            for k, v in (('low', lo), ('high', hi)):
-                if v < rlo or v > rhi or (lo_open and v == rlo) or (hi_open and v == rhi):
-                    raise SpecError('%s.%s: %g is outside the engine\'s validated range %s' % (w, k, v, rng))
-        elif lo <= 0:
-            raise SpecError('%s.low: max_velocity must be > 0, got %g' % (w, lo))
-        log = b.get('log', False)
-        if not isinstance(log, bool):
-            raise SpecError('%s.log: expected true or false, got %r' % (w, log))
-        if log and lo <= 0:
-            raise SpecError('%s.log: a log scale needs low > 0' % w)
-        step = b.get('step')
-        if step is not None:
-            step = _num(step, w + '.step', 0.0)
-            if step <= 0 or log:
-                raise SpecError('%s.step: must be > 0 and not with log' % w)
-        why = b.get('why', '')
-        if not isinstance(why, str):
-            raise SpecError('%s.why: expected a text, got %r' % (w, why))
-        s['parameters'][name] = {'low': float(lo), 'high': float(hi), 'log': log, 'step': step, 'why': why}
+        s['parameters'][name] = _parameter(name, b, ranges, fb_ranges, start)
 
+
+def _parameter(name, b, ranges, fb_ranges, start):
+    """One searched parameter's {low, high, log, step, why}, checked against the engine's validated range."""
+    w = 'parameters.%s' % name
+    if name not in ranges and name not in MAXV_KEYS and name not in fb_ranges:
+        raise SpecError('%s: unknown parameter (known: C1-C27, Ct0, Ct1, nominal_period, %s, '
+                        'feedback/<action>/<gain>, feedback/<global>)' % (w, ', '.join(MAXV_KEYS)))
+    if name in fb_ranges and not feedback_on(start):
+        raise SpecError('%s: a feedback parameter is searched with the feedback off: give feedback: FILE '
+                        '(a feedback: map with enabled: true, config/feedback_balance.yaml)' % w)
+    if not isinstance(b, dict):
+        raise SpecError('%s: expected {low: L, high: H}, got %r' % (w, b))
+    for k in b:
+        if k not in ('low', 'high', 'log', 'step', 'why'):
+            raise SpecError('%s.%s: unknown field (allowed: low, high, log, step, why)' % (w, k))
+    for k in ('low', 'high'):
+        if k not in b:
+            raise SpecError('%s.%s: missing' % (w, k))
+    lo, hi = _num(b['low'], w + '.low'), _num(b['high'], w + '.high')
+    if not lo < hi:
+        raise SpecError('%s: low must be below high, got [%g, %g]' % (w, lo, hi))
+    if name in ranges or name in fb_ranges:
+        rlo, rhi, lo_open, hi_open = (ranges.get(name) or fb_ranges[name])[:4]
+        rng = '%s%g, %g%s' % ('(' if lo_open else '[', rlo, rhi, ')' if hi_open else ']')
+        for k, v in (('low', lo), ('high', hi)):
+            if v < rlo or v > rhi or (lo_open and v == rlo) or (hi_open and v == rhi):
+                raise SpecError('%s.%s: %g is outside the engine\'s validated range %s' % (w, k, v, rng))
+    elif lo <= 0:
+        raise SpecError('%s.low: max_velocity must be > 0, got %g' % (w, lo))
+    log = b.get('log', False)
+    if not isinstance(log, bool):
+        raise SpecError('%s.log: expected true or false, got %r' % (w, log))
+    if log and lo <= 0:
+        raise SpecError('%s.log: a log scale needs low > 0' % w)
+    step = b.get('step')
+    if step is not None:
+        step = _num(step, w + '.step', 0.0)
+        if step <= 0 or log:
+            raise SpecError('%s.step: must be > 0 and not with log' % w)
+    why = b.get('why', '')
+    if not isinstance(why, str):
+        raise SpecError('%s.why: expected a text, got %r' % (w, why))
+    return {'low': float(lo), 'high': float(hi), 'log': log, 'step': step, 'why': why}
+
+
+def _load_notes(raw, s, ranges):
+    """notes: NAME: text, into the output."""
     notes = raw.get('notes') or {}
     if not isinstance(notes, dict):
         raise SpecError('notes: expected a mapping NAME: text')
@@ -276,6 +276,9 @@ def load_spec(path, overrides):
             raise SpecError('notes.%s: expected a text, got %r' % (k, v))
     s['notes'] = notes
 
+
+def _load_scenarios(raw, base, s, pkg, start):
+    """servo overrides and the scenarios: s['servo'], s['scenarios']."""
     servo_all = raw.get('servo') or {}
     if not isinstance(servo_all, dict):
         raise SpecError('servo: expected a mapping of servo overrides (as a scenario\'s servo:), got %r' % (servo_all,))
@@ -287,55 +290,63 @@ def load_spec(path, overrides):
     base_robot = s['base_robot']
     s['scenarios'] = []
     for i, e in enumerate(scen):
-        w = 'scenarios[%d]' % i
-        if isinstance(e, str):
-            e = {'file': e}
-        if not isinstance(e, dict):
-            raise SpecError('%s: expected {file, duration, weight}, got %r' % (w, e))
-        for k in e:
-            if k not in ('file', 'duration', 'weight'):
-                raise SpecError('%s.%s: unknown field (allowed: file, duration, weight)' % (w, k))
-        if 'file' not in e:
-            raise SpecError('%s.file: missing' % w)
-        f = _path(base, e['file'], w + '.file')
-        if not os.path.lexists(f):
-            raise SpecError('%s.file: no such scenario file %s' % (w, f))
-        try:
-            sc = load_scenario(f, pkg, base_robot)
-        except ScenarioError as err:
-            raise SpecError('%s.file: %s: %s' % (w, f, err))
-        sc['servo'] = dict(sc['servo'], **servo_all)   # the spec's servo overrides on every scenario
-        # What sim_node or walk_probe would be started with, checked by the simulator itself.
-        # (With the spec's feedback map: walk_probe --feedback checks it as well.)
-        err = check_simulation(dict(sc, feedback=start.get('feedback'), feedback_reference=start.get('feedback_reference')),
-                               pkg, base_robot, s['start_config'])
-        if err and err.startswith('reference file '):   # walk_probe --check loads the reference too
-            raise SpecError('reference: %s' % err)
-        if err:
-            raise SpecError('%s.file: %s: simulator configuration: %s' % (w, f, err))
-        if sc['gait_params']:
-            raise SpecError('%s.file: %s sets gait_params; the search owns the gait config' % (w, os.path.basename(f)))
-        d = e.get('duration')
-        if d is not None:
-            d = _num(d, w + '.duration', 0.0)
-            if d <= 0:
-                raise SpecError('%s.duration: must be > 0, got %g' % (w, d))
-            if d < sc['duration']:
-                sc['duration'] = float(d)
-                sc['commands'] = [c for c in sc['commands'] if c['at'] < d]
-                sc['pushes'] = [p for p in sc['pushes'] if p['at'] < d]
-                if not sc['commands']:
-                    raise SpecError('%s.duration: %g s ends before the first command' % (w, d))
-        wt = _num(e.get('weight', 1.0), w + '.weight', 0.0)
-        sc['path'] = f
-        s['scenarios'].append({'file': f, 'name': os.path.splitext(os.path.basename(f))[0], 'duration': d,
-                               'weight': float(wt), 'scenario': sc})
+        s['scenarios'].append(_scenario_entry(i, e, base, pkg, base_robot, servo_all, start, s['start_config']))
     if sum(e['weight'] for e in s['scenarios']) <= 0:
         raise SpecError('scenarios: the weights sum to zero')
     names = [e['name'] for e in s['scenarios']]
     if len(set(names)) != len(names):
         raise SpecError('scenarios: two files with the same name (%s)' % ', '.join(names))
 
+
+def _scenario_entry(i, e, base, pkg, base_robot, servo_all, start, start_config):
+    """One scenarios[i] entry: its file loaded and checked as the simulator would, cut to its duration."""
+    w = 'scenarios[%d]' % i
+    if isinstance(e, str):
+        e = {'file': e}
+    if not isinstance(e, dict):
+        raise SpecError('%s: expected {file, duration, weight}, got %r' % (w, e))
+    for k in e:
+        if k not in ('file', 'duration', 'weight'):
+            raise SpecError('%s.%s: unknown field (allowed: file, duration, weight)' % (w, k))
+    if 'file' not in e:
+        raise SpecError('%s.file: missing' % w)
+    f = _path(base, e['file'], w + '.file')
+    if not os.path.lexists(f):
+        raise SpecError('%s.file: no such scenario file %s' % (w, f))
+    try:
+        sc = load_scenario(f, pkg, base_robot)
+    except ScenarioError as err:
+        raise SpecError('%s.file: %s: %s' % (w, f, err))
+    sc['servo'] = dict(sc['servo'], **servo_all)   # the spec's servo overrides on every scenario
+    # What sim_node or walk_probe would be started with, checked by the simulator itself.
+    # (With the spec's feedback map: walk_probe --feedback checks it as well.)
+    err = check_simulation(dict(sc, feedback=start.get('feedback'), feedback_reference=start.get('feedback_reference')),
+                           pkg, base_robot, start_config)
+    if err and err.startswith('reference file '):   # walk_probe --check loads the reference too
+        raise SpecError('reference: %s' % err)
+    if err:
+        raise SpecError('%s.file: %s: simulator configuration: %s' % (w, f, err))
+    if sc['gait_params']:
+        raise SpecError('%s.file: %s sets gait_params; the search owns the gait config' % (w, os.path.basename(f)))
+    d = e.get('duration')
+    if d is not None:
+        d = _num(d, w + '.duration', 0.0)
+        if d <= 0:
+            raise SpecError('%s.duration: must be > 0, got %g' % (w, d))
+        if d < sc['duration']:
+            sc['duration'] = float(d)
+            sc['commands'] = [c for c in sc['commands'] if c['at'] < d]
+            sc['pushes'] = [p for p in sc['pushes'] if p['at'] < d]
+            if not sc['commands']:
+                raise SpecError('%s.duration: %g s ends before the first command' % (w, d))
+    wt = _num(e.get('weight', 1.0), w + '.weight', 0.0)
+    sc['path'] = f
+    return {'file': f, 'name': os.path.splitext(os.path.basename(f))[0], 'duration': d,
+            'weight': float(wt), 'scenario': sc}
+
+
+def _load_objective(raw, s):
+    """objective: the score's weights over OBJECTIVE_DEFAULTS."""
     obj = raw.get('objective') or {}
     if not isinstance(obj, dict):
         raise SpecError('objective: expected a mapping of weights')
@@ -345,8 +356,9 @@ def load_spec(path, overrides):
             raise SpecError('objective.%s: unknown term (allowed: %s)' % (k, ', '.join(OBJECTIVE_DEFAULTS)))
         s['objective'][k] = float(_num(v, 'objective.' + k, 0.0))
 
-    s['randomize'] = load_randomize(raw.get('randomize'), s, pkg, base_robot)
 
+def _load_run(raw, overrides, s):
+    """trials, workers, backend, seed, sampler, sigma0 (the command line's trials and workers on top)."""
     s['trials'] = overrides.trials if overrides.trials is not None else raw.get('trials', 50)
     _num(s['trials'], '--trials' if overrides.trials is not None else 'trials', 1, 1000000, integer=True)
     s['workers'] = overrides.workers if overrides.workers is not None else raw.get('workers', 1)
@@ -365,6 +377,10 @@ def load_spec(path, overrides):
         s['sigma0'] = float(_num(s['sigma0'], 'sigma0', 0.0))
         if s['sigma0'] <= 0:
             raise SpecError('sigma0: must be > 0')
+
+
+def _load_warm_start(raw, base, s):
+    """warm_start: {study, storage, best}."""
     ws = raw.get('warm_start')
     if ws is not None:
         if not isinstance(ws, dict) or 'study' not in ws or not isinstance(ws['study'], str):
@@ -377,6 +393,10 @@ def load_spec(path, overrides):
         if ws['study'] == s['study'] and ws['storage'] == s['storage']:
             raise SpecError('warm_start: names this study itself')
     s['warm_start'] = ws
+
+
+def _load_calibration(raw, s):
+    """calibrate and min_max_velocity."""
     cal = raw.get('calibrate') or []
     if not isinstance(cal, list) or any(a not in AXIS_KEY for a in cal) or len(set(cal)) != len(cal):
         raise SpecError('calibrate: expected a list of axes out of x, y, phi, got %r' % (cal,))
@@ -392,6 +412,10 @@ def load_spec(path, overrides):
             raise SpecError('min_max_velocity.%s: not a calibrated axis (calibrate: %s)' % (a, ', '.join(cal) or 'none'))
         _num(v, 'min_max_velocity.%s' % a, 0.0, 10.0)
     s['min_max_velocity'] = {a: float(v) for a, v in mmv.items()}
+
+
+def _load_verify_and_output(raw, overrides, base, s):
+    """verify, verify_candidates, early_stop and output (checked writable before the study database exists)."""
     s['verify'] = overrides.verify or raw.get('verify', 'ros')
     if s['verify'] not in ('ros', 'in-process', 'none'):
         raise SpecError('%s: expected ros, in-process or none, got %r' % (
@@ -412,7 +436,40 @@ def load_spec(path, overrides):
             check_output_file(s['storage'][len('sqlite:///'):], '--storage' if overrides.storage else 'storage:')
     except ScenarioError as e:
         raise SpecError(str(e))
+
+
+def load_spec(path, overrides):
+    """The spec at `path` (see the module's doc) with the command line's `overrides`, checked whole: a
+    dict of every field, or SpecError naming the first bad field (nothing is written before)."""
+    raw = read_yaml(path, 'the spec')
+    if not isinstance(raw, dict):
+        raise SpecError('expected a mapping of %s' % ', '.join(TOP_KEYS))
+    for k in raw:
+        if k not in TOP_KEYS:
+            raise SpecError('%s: unknown field (allowed: %s)' % (k, ', '.join(TOP_KEYS)))
+    base = os.path.dirname(os.path.abspath(path))
+    pkg = package_dir()
+    s = {'spec_path': os.path.abspath(path), 'pkg': pkg, 'fall': fall_criteria(pkg)}
+    with open(path, 'rb') as f:
+        s['spec_sha'] = hashlib.sha256(f.read()).hexdigest()[:12]
+    s['study'] = raw.get('study', os.path.splitext(os.path.basename(path))[0])
+    if not isinstance(s['study'], str) or not s['study']:
+        raise SpecError('study: expected a name, got %r' % (s['study'],))
+    s['storage'] = storage_url(base, overrides.storage or raw.get('storage', s['study'] + '.db'),
+                               '--storage' if overrides.storage else 'storage')
+    start = _load_start(raw, base, s)
+    _load_robot(raw, base, overrides, s, pkg)
+    _load_parameters(raw, s, start)
+    _load_notes(raw, s, s['ranges'])
+    _load_scenarios(raw, base, s, pkg, start)
+    _load_objective(raw, s)
+    s['randomize'] = load_randomize(raw.get('randomize'), s, pkg, s['base_robot'])
+    _load_run(raw, overrides, s)
+    _load_warm_start(raw, base, s)
+    _load_calibration(raw, s)
+    _load_verify_and_output(raw, overrides, base, s)
     return s
+
 
 def _range(v, where, lo=None, hi=None):
     if not isinstance(v, list) or len(v) != 2:
