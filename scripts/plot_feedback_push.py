@@ -12,7 +12,7 @@ fb_step_sagittal, fb_phase_rate), e.g.
   walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,17 --push 12,base_link,2.6,0,0,0.05 --trace OPEN.csv
   walk_probe --config config/nimbro_op_sim.yaml --segment 0,0,0,17 --push 12,base_link,2.6,0,0,0.05 \
       --feedback config/feedback_sagittal.yaml --trace FEEDBACK.csv
-(doc/feedback_push.png: these two, then this script with OPEN.csv FEEDBACK.csv doc/feedback_push.png).
+(docs/figures/feedback_push.png: these two, then this script with OPEN.csv FEEDBACK.csv docs/figures/feedback_push.png).
 Needs Debian's python3-matplotlib (/usr/bin/python3).
 """
 import argparse

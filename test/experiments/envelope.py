@@ -8,7 +8,7 @@ Factors: servo gain (every servo's compliance slope / gain), floor friction mu, 
 trunk centre of mass shifted forward/back, floor tilt (downhill ahead / uphill).
 
   /usr/bin/python3 test/experiments/envelope.py [--config A.yaml --config B.yaml:PRESET ...] [--json F]
-                                                [--plot doc/robustness_envelope.png]
+                                                [--plot docs/figures/robustness_envelope.png]
 Each --config gets its own row per factor; the walking range is the contiguous span of tested values
 around the nominal one in which all three directions walk. A config followed by :PRESET runs with that
 servo preset of config/servo.yaml (walk_probe --preset), e.g. config/nimbro_op_sim_compliant.yaml:compliant.

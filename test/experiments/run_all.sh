@@ -1,6 +1,6 @@
 #!/bin/bash
-# Reproduces the walk_probe experiments of issue 5 and the figures doc/fig5_tracking*.png and
-# doc/path_tour.png (open loop, in-process, deterministic; about 10 minutes of CPU on this machine).
+# Reproduces the walk_probe experiments of issue 5 and the figures docs/figures/fig5_tracking*.png and
+# docs/figures/path_tour.png (open loop, in-process, deterministic; about 10 minutes of CPU on this machine).
 #   bash test/experiments/run_all.sh [OUTDIR]      (default OUTDIR /tmp/omni_gait_experiments)
 # walk_probe: $WALK_PROBE, default the workspace of scripts/setup.sh (scripts/common.sh).
 set -eu
@@ -12,14 +12,14 @@ wp=$WALK_PROBE; cfg=config/nimbro_op_sim.yaml
 
 echo "== figures"
 "$wp" --config $cfg --segment 0,0,0,2 --segment 1,0,0,10 --trace "$out/fig5.csv" --json "$out/fig5.json" | tail -2
-scripts/plot_tracking.py "$out/fig5.csv" doc/fig5_tracking.png --t0 9 --t1 12 \
+scripts/plot_tracking.py "$out/fig5.csv" docs/figures/fig5_tracking.png --t0 9 --t1 12 \
   --title "Right leg during forward walking at full gait velocity (simulation, compliance slope 32, knees 8)"
 "$wp" --config $cfg --preset stiff --segment 0,0,0,2 --segment 1,0,0,10 --trace "$out/fig5_stiff.csv" --json "$out/fig5_stiff.json" | tail -2
-scripts/plot_tracking.py "$out/fig5_stiff.csv" doc/fig5_tracking_stiff.png --t0 9 --t1 12 \
+scripts/plot_tracking.py "$out/fig5_stiff.csv" docs/figures/fig5_tracking_stiff.png --t0 9 --t1 12 \
   --title "Right leg during forward walking at full gait velocity (simulation, stiff preset: slope 4, margin 0)"
 "$wp" --config $cfg --segment 1,0,0,10 --segment 0,1,0,10 --segment 0,0,1,10 --segment 1,0,0.5,10 --segment stop,10 \
   --trace "$out/tour.csv" --json "$out/tour.json"
-scripts/plot_path.py "$out/tour.csv" doc/path_tour.png \
+scripts/plot_path.py "$out/tour.csv" docs/figures/path_tour.png \
   --labels "forward V~ (1,0,0);sideways left (0,1,0);turn left (0,0,1);curve (1,0,0.5);stop" \
   --title "Trunk path, demo tour, 10 s per segment (walk_probe, open loop, nimbro_op_sim.yaml): no fall"
 
