@@ -82,6 +82,9 @@ if(OMNI_GAIT_BUILD_NODE)
 endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
 include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
+if(CATKIN_ENABLE_TESTING)
+  include(cmake/docs.cmake)           # README.md and docs/: every link, path and rosrun exists
+endif()
 # After the binding: nodelet's configuration finds Debian's pluginlib, whose ament configuration
 # finds Python 3 (the interpreter only), and a pybind11 found after that would look for Python
 # that way and miss its headers.

@@ -42,7 +42,7 @@ constexpr const char* kUsage =
     "  --feedback-param-ranges  the same for the balance feedback's parameters (feedback/...)\n"
     "  --param-table        print every gait and arm parameter (name, denotation, default, unit,\n"
     "                       range, live slew rate, meaning), then gait_node's own and the balance\n"
-    "                       feedback's, as the README's Markdown tables and exit\n"
+    "                       feedback's, as docs/tuning.md's Markdown tables; exit\n"
     "Without --pure the engine starts from the halt pose at tick 0 and walks (start blending).\n";
 
 /// The fixed validated range of every gait parameter (config_validation.h), for tools such as
@@ -161,9 +161,9 @@ void printFeedbackParamTable() {
   }
 }
 
-/// The README's parameter tables (Markdown): the engine's (config.h: gaitParams(), armParams()),
+/// The parameter tables of docs/tuning.md (Markdown): the engine's (config.h: gaitParams(), armParams()),
 /// gait_node's own (node_param_table.h) and the balance feedback's (feedback_config.h); a test
-/// keeps the README equal to them.
+/// keeps docs/tuning.md equal to them.
 void printParamTable() {
   std::printf("| name | Table I denotation | default | unit | range | live slew [unit/s] | meaning |\n");
   std::printf("|---|---|---|---|---|---|---|\n");

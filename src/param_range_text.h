@@ -1,4 +1,4 @@
-// How a parameter's validated range is written, in the README's parameter tables
+// How a parameter's validated range is written, in docs/tuning.md's parameter tables
 // (`gait_pattern --param-table`) and in gait_node's error lines: "[0, pi]", "(0, 100]", "[1, inf)".
 // No ROS, not real-time safe.
 #pragma once

@@ -61,7 +61,7 @@ inline constexpr std::size_t kNumArmParams = 4;
 
 /// One parameter of `Config`: everything the project knows about it, declared once (its default
 /// is the member's initializer). Validation, the YAML and rosparam keys, the live slew,
-/// `gait_pattern --param-ranges` / `--param-table` and the README's parameter table all come from
+/// `gait_pattern --param-ranges` / `--param-table` and docs/tuning.md's parameter table all come from
 /// these entries; code refers to a parameter through its member, never through its name.
 template <typename Config>
 struct ParamEntry {

@@ -17,7 +17,7 @@
 //             start (config.h); ~feedback/... live (feedback_config.h); the node's own (~rate,
 //             ~max_velocity/{x,y,phi}, ~cmd_timeout, ..., ~joint_names/<joint>, ~joint_offsets/<joint>)
 //             with their defaults, ranges and whether live: nodeParams() in node/node_param_table.h
-//             (the README's generated parameter tables show all of them)
+//             (docs/tuning.md's generated parameter tables show all of them)
 // Said once each (outside the tick): joint_targets without a subscriber any more, /clock or
 // joint_states silent for 1 s, a live parameter deleted (re-published with the value in force);
 // at most once a second: ticks not published because the publisher thread fell behind.

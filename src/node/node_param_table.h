@@ -2,7 +2,7 @@
 // balance feedback's feedback/*): their values (NodeSettings, whose member initializers are the
 // defaults) and the one table of them (nodeParams(): key, unit, validated range, live or read at
 // start, meaning). The node's reader and validation (node_params.cpp), the YAML loader's list of
-// node keys (nodeParamKeys(), yaml_config.h) and `gait_pattern --param-table` (the README's
+// node keys (nodeParamKeys(), yaml_config.h) and `gait_pattern --param-table` (docs/tuning.md's
 // table) all come from it. No ROS; not real-time safe.
 #pragma once
 

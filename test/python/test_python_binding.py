@@ -4,7 +4,7 @@
 The binding calls the same C++ as the command-line tools, so its numbers must be theirs exactly:
 the engine's pattern against `gait_pattern` (every column, %.17g), a walk of engine and simulator
 against `walk_probe --trace` (every row, as walk_probe prints it); bad input raises ValueError with
-one line; the README's notebook example runs as printed.
+one line; the notebook example of docs/engine.md runs as printed.
 """
 import csv
 import io
@@ -204,12 +204,12 @@ class WalkProbe(unittest.TestCase):
         self.assertLess(time.time() - t0, 10.0)
 
 
-class Readme(unittest.TestCase):
-    def test_the_readme_example_runs(self):
-        with open(os.path.join(PKG, 'README.md')) as f:
+class DocsExample(unittest.TestCase):
+    def test_the_docs_example_runs(self):
+        with open(os.path.join(PKG, 'docs', 'engine.md')) as f:
             text = f.read()
         m = re.search(r'<!-- python-example begin -->\n```python\n(.*?)```\n<!-- python-example end -->', text, re.S)
-        self.assertIsNotNone(m, 'README: no python example between its markers')
+        self.assertIsNotNone(m, 'docs/engine.md: no python example between its markers')
         code = m.group(1)
         self.assertLessEqual(len(code.strip().splitlines()), 12)
         out = io.StringIO()
@@ -217,7 +217,7 @@ class Readme(unittest.TestCase):
         os.chdir(PKG)  # the example's paths are relative to the repository
         try:
             stdout, sys.stdout = sys.stdout, out
-            exec(compile(code, 'README.md', 'exec'), {})
+            exec(compile(code, 'docs/engine.md', 'exec'), {})
         finally:
             sys.stdout = stdout
             os.chdir(cwd)
