@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Solver settings against accuracy and speed (src/sim/README.md, "Solver settings"): walk_probe
+"""Solver settings against accuracy and speed (docs/simulator.md, "Solver settings"): walk_probe
 forward, sideways and turning at gait velocity 1 (2 s in place, then --seconds) with each setting,
 the achieved speed against the reference (the exact solver `step` at 1 ms), whether it fell, and the
 real-time factor on one core (simulated seconds per CPU second of the walk_probe process: user +
