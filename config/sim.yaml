@@ -6,7 +6,7 @@
 # turning speeds within 1.3 % of the exact solver at 1 ms with ODE friction rows, real-time factor
 # about 15-20 on one core. QuickStep does not converge on this robot: at 20 iterations it walks
 # 15 % faster than the exact solver and falls where it does not; it needs about 100 iterations to
-# come within 1 % (real-time factor 5). The trade-off is measured in docs/simulator.md.
+# come within 1 % (real-time factor 5). The trade-off is measured in docs/results.md ("Solver settings").
 physics_dt: 0.002          # physics step [s]
 gravity: 9.81              # [m/s^2], downward
 # A tilted floor (tune_gait's robustness draws): turned right-handed about world x, then y; the
@@ -47,7 +47,7 @@ anchor_max_slip: 0.0001    # [m]
 # joint with the servo's backlash, so that the armature acts on the joint's relative motion only;
 # the virtual gear ratio is lower than the real 225 (the rotor's own inertia armature / ratio^2
 # also turns with the parent). It needs solver: step and costs about 6x the time; the difference
-# in walking is measured in docs/simulator.md.
+# in walking is measured in docs/results.md ("Solver settings").
 rotor_ratio: 0             # [1]
 rotor_mass: 0.002          # [kg] per rotor, taken from the parent link (total mass kept)
 gear_erp: 0.2              # [1]

@@ -334,7 +334,7 @@ TEST(Solver, DefaultSettingsWalkLikeTheExactSolver) {
               100.0 * (v_default / v_exact - 1.0));
   EXPECT_FALSE(fell_exact);
   EXPECT_EQ(fell_default, fell_exact);
-  // Within 3 % (docs/simulator.md "Solver settings" has the shipped set's figure), and never faster than
+  // Within 3 % (docs/results.md "Solver settings" has the shipped set's figure), and never faster than
   // the reference by more than 1 %: the default settings must not flatter the walking figures.
   EXPECT_NEAR(v_default, v_exact, 0.03 * std::fabs(v_exact));
   EXPECT_LT(v_default, v_exact + 0.01 * std::fabs(v_exact));
