@@ -100,7 +100,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 install(DIRECTORY test/scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/test/scenarios
   FILES_MATCHING PATTERN "*.yaml")
 # Not installed, on purpose (catkin_lint would have them installed): the benchmarks bench_engine,
-# bench_sim, bench_node, bench_wakeup, programs for measuring in the devel space (README, "Tests and
-# benchmarks"); and the repository's development scripts (scripts/*.sh, count_results.py,
-# plot_*.py, urdf/make_urdf.py), which work on the clone and its workspace.
+# bench_sim, bench_node, bench_wakeup, programs for measuring in the devel space (docs/benchmarks.md);
+# and the repository's development scripts (scripts/*.sh, count_results.py, plot_*.py,
+# urdf/make_urdf.py), which work on the clone and its workspace.
 #catkin_lint: ignore uninstalled_target uninstalled_script

@@ -3,7 +3,7 @@
 // to the same CPU and to two different CPUs, with an idle gap between the round trips (so that an
 // idle CPU may halt, as it does between lock-step control periods). Prints the median and p90 round
 // trip [us]: two wake-ups each. Why it matters: run_scenario's lock-step control period is a chain of
-// such wake-ups (README, "Tests and benchmarks", simulation through ROS; run_scenario --cpu).
+// such wake-ups (docs/benchmarks.md, "Simulation through ROS"; run_scenario --cpu).
 //   bench_wakeup [round_trips=20000] [gap_us=300]
 #include <pthread.h>
 #include <sched.h>

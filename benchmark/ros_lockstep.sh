@@ -1,6 +1,6 @@
 #!/bin/bash
-# Lock-step through ROS against the in-process backend, in alternating rounds (README, "Benchmarks",
-# simulation through ROS): run_scenario's real-time factor in each mode of this checkout, and
+# Lock-step through ROS against the in-process backend, in alternating rounds (docs/benchmarks.md,
+# "Simulation through ROS"): run_scenario's real-time factor in each mode of this checkout, and
 # sim_node's split of a control period's wall time (physics, publishing, waiting).
 #   benchmark/ros_lockstep.sh [ROUNDS] [SCENARIO] [BASELINE_CHECKOUT]
 # ROUNDS default 3, SCENARIO default test/scenarios/forward.yaml; BASELINE_CHECKOUT: another built

@@ -1,4 +1,4 @@
-# Balance feedback, sagittal and lateral (beyond the paper; README "Feedback layer"): the general set.
+# Balance feedback, sagittal and lateral (beyond the paper; docs/feedback.md): the general set.
 # config/feedback_sagittal.yaml's sagittal gains as they are, and the lateral gains tune_gait found on
 # top of them for the shipped gait set on its servos (tune/nimbro_op_sim_feedback_lateral.yaml, best
 # trial #148 of 150: one push of 2.9 N s per phase to the left and to the right, six phases, forward

@@ -1,4 +1,4 @@
-# Balance feedback with the capture step (beyond the paper; README "Feedback layer"): the push set.
+# Balance feedback with the capture step (beyond the paper; docs/feedback.md): the push set.
 # tune_gait's best of three searches with the capture step (include/omni_gait/feedback.h: the swinging
 # leg's foot placed from the fused angle deviation, held from touchdown through its support), for the
 # shipped gait set on its servos: sagittal (tune/nimbro_op_sim_feedback_capture.yaml, #225), lateral on
@@ -13,7 +13,7 @@
 # ~10 s): the worst push phase while stepping in place survives forward 3.6 N s (open loop 2.3,
 # feedback_balance.yaml 3.2), backward 3.1 (2.3, 2.9), left 3.1 (2.6, 2.9), right 3.2 (2.5, 3.0);
 # walking 0.2 m/s forward 3.4 (2.0, 3.0), backward 3.0 (1.9, 2.8), left 3.0 (2.4, 2.8), right 3.0
-# (2.3, 2.9): above feedback_balance.yaml in all eight directions, in place and walking (README), but
+# (2.3, 2.9): above feedback_balance.yaml in all eight directions, in place and walking (docs/results.md), but
 # not twice the open loop's. Units and meanings of every key: config/feedback.yaml.
 feedback:
   enabled: true            # true: gait_node subscribes to imu (sensor_msgs/Imu) and corrects

@@ -29,7 +29,7 @@ presets:
   compliant:               # the paper's setting on every leg servo, the knees too (the default before the knees were made stiffer; the shipped set then steps in place when commanded backward)
     compliance_slope: 32
 roles:                     # knees stiffer; arms: MX-64 at 14.8 V (e-manual 7.3 N m, 78 rpm; BAM M3 friction and armature)
-  knee:           {compliance_slope: 8}   # full duty 2.3 deg beyond the margin: the paper found serial legs needed stiffer servos; at slope 32 the knees' sag under the support load cancels a backward step (README "Walking in simulation")
+  knee:           {compliance_slope: 8}   # full duty 2.3 deg beyond the margin: the paper found serial legs needed stiffer servos; at slope 32 the knees' sag under the support load cancels a backward step (docs/results.md)
   shoulder_pitch: {stall_torque: 7.3, no_load_speed: 8.17, armature: 0.0112, coulomb_friction: 0.102, viscous_friction: 0.0006, load_friction: 0.152}
   shoulder_roll:  {stall_torque: 7.3, no_load_speed: 8.17, armature: 0.0112, coulomb_friction: 0.102, viscous_friction: 0.0006, load_friction: 0.152}
   elbow:          {stall_torque: 7.3, no_load_speed: 8.17, armature: 0.0112, coulomb_friction: 0.102, viscous_friction: 0.0006, load_friction: 0.152}

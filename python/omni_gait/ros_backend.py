@@ -126,7 +126,7 @@ def claim_cpu(choice, rsp=False, nodes='nodelets', lock_dir=None):
     which claims the CPU until it is closed (the run's end), so that concurrent runs pick different
     CPUs. (None, None): no pinning.
 
-    Why (measured on this project's 2-core VM, README "Tests and benchmarks"): in lock-step with
+    Why (measured on this project's 2-core VM, docs/benchmarks.md): in lock-step with
     gait_node's own threads each control period is a chain of wake-ups (sim_node -> gait_node's
     network thread -> its control thread -> its publisher thread -> sim_node's network thread ->
     sim_node); a wake-up across the two vCPUs costs about 25 us there, on one CPU 2-5 us

@@ -80,7 +80,7 @@ class FeedbackPush(unittest.TestCase):
         self.assertGreater(x['board'], 2.3 + 0.3, 'feedback_board.yaml did not get past the board (it ends at 2.3 m)')
         self.assertTrue(open_loop['fell'], 'open loop did not fall: the board no longer tests anything')
         self.assertFalse(general['fell'])
-        self.assertLess(x['sagittal'], 2.0, 'feedback_sagittal.yaml crossed the board: the README says it does not')
+        self.assertLess(x['sagittal'], 2.0, 'feedback_sagittal.yaml crossed the board: docs/results.md says it does not')
 
     def test_a_side_push_is_survived_with_the_lateral_gains(self):
         side = ['--segment', '0,0,0,17', '--push', '12.2044,base_link,0,3.2,0,0.05']

@@ -121,7 +121,7 @@ class Walk(unittest.TestCase):
         """Backward, as every other direction: at >= 70 % of the command's calibrated speed (the
         speed at gait velocity -0.8; gait_node has one max_velocity/x for both ways), no fall; and at
         least 80 % of -0.12 m/s itself (measured in these 6.5 s: -0.116 steady; over 30 s -0.120,
-        README "Walking in simulation")."""
+        docs/results.md)."""
         seg = self.check(*self.CASES[1])
         self.assertLessEqual(seg['steady']['vx'], -0.8 * 0.12, 'backward: steady %.3f m/s' % seg['steady']['vx'])
 

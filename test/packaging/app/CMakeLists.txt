@@ -1,4 +1,4 @@
-# A project outside omni_gait that uses the engine the way the README says (test_engine_export.cpp
+# A project outside omni_gait that uses the engine the way docs/engine.md says (test_engine_export.cpp
 # configures it against an install prefix or a catkin devel space through CMAKE_PREFIX_PATH).
 cmake_minimum_required(VERSION 3.10)
 project(omni_gait_user CXX)
