@@ -6,7 +6,7 @@
 - every repository path in backticks or in a code block (a token that starts with one of the
   repository's top-level folders, or is a top-level file) exists; a token with * must match a file;
   placeholders (<name>, ...) are skipped;
-- every `rosrun omni_gait X` names a program the package installs: install(TARGETS ... RUNTIME
+- every `rosrun omni_gait <program>` names a program the package installs: install(TARGETS ... RUNTIME
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}) or catkin_install_python(PROGRAMS ...) in
   CMakeLists.txt and cmake/*.cmake;
 - README.md is the front door: at most 300 lines, its first code block the two set-up commands.
@@ -23,6 +23,7 @@ FENCE = re.compile(r'^```.*?^```[ \t]*$', re.M | re.S)
 INLINE = re.compile(r'`([^`]+)`')
 LINK = re.compile(r'!?\[(?:[^\[\]]|\[[^\]]*\])*\]\(([^)\s]+)(?:\s+"[^"]*")?\)')
 TOKEN_SPLIT = re.compile(r'[\s=(),;:"\'\[\]{}|\\]+')
+BRACES = re.compile(r'(\S*)\{([^{}\s]*)\}(\S*)')  # src/sim/servo.{h,cpp}: both
 ROSRUN = re.compile(r'rosrun\s+omni_gait\s+([\w.-]+)')
 
 
@@ -68,6 +69,7 @@ def code_tokens(text):
     spans = [m.group(0).strip('`') for m in FENCE.finditer(text)]
     spans += INLINE.findall(FENCE.sub('', text))
     for span in spans:
+        span = BRACES.sub(lambda m: ' '.join(m.group(1) + p + m.group(3) for p in m.group(2).split(',')), span)
         for tok in TOKEN_SPLIT.split(span):
             yield tok.rstrip('.')
 
@@ -169,7 +171,9 @@ class Docs(unittest.TestCase):
     def test_links_and_tokens_are_found(self):
         text = 'See [a](docs/x.md#y) and ![f](figures/f.png "t"), not `[c](d.md)`.\n```\nrosrun a config/z.yaml\n```\n'
         self.assertEqual(links(text), ['docs/x.md#y', 'figures/f.png'])
-        toks = list(code_tokens(text + 'and `walk_probe --config config/q.yaml:compliant`.'))
+        toks = list(code_tokens(text + 'and `walk_probe --config config/q.yaml:compliant`, `src/a.{h,cpp}`.'))
+        self.assertIn('src/a.h', toks)
+        self.assertIn('src/a.cpp', toks)
         self.assertIn('config/z.yaml', toks)
         self.assertIn('config/q.yaml', toks)
 
