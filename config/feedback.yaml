@@ -1,4 +1,5 @@
-# Balance feedback layer (beyond the paper; include/omni_gait/feedback.h, docs/feedback.md). OFF: enabled false - the gait is the open-loop engine, bit for bit, whatever the
+# Balance feedback layer (beyond the paper; include/omni_gait/feedback.h, docs/feedback.md).
+# OFF: enabled false - the gait is the open-loop engine, bit for bit, whatever the
 # gains (test FeedbackBitIdentity.TheShippedFileIsTheEngineWithoutFeedback). The gains are the ones
 # tune_gait found, config/feedback_balance.yaml's (the general set, sagittal and lateral; how they were
 # found and what they buy: that file's header and docs/results.md), so that switching this one value on
