@@ -83,6 +83,9 @@ endif()
 include(cmake/faults.cmake OPTIONAL)  # fault-injection suite test/faults/ (needs sim_node and gait_node)
 include(cmake/python.cmake)           # the Python binding omni_gait._omni_gait (needs the simulator)
 include(cmake/lab.cmake)              # lab/: the studies' smoke test
+if(CATKIN_ENABLE_TESTING)
+  include(cmake/docs.cmake)           # README.md and docs/: every link, path and rosrun exists
+endif()
 # After the binding: nodelet's configuration finds Debian's pluginlib, whose ament configuration
 # finds Python 3 (the interpreter only), and a pybind11 found after that would look for Python
 # that way and miss its headers.
@@ -98,7 +101,7 @@ install(DIRECTORY config launch urdf DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINAT
 install(DIRECTORY scenarios/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scenarios
   FILES_MATCHING PATTERN "*.yaml")
 # Not installed, on purpose (catkin_lint would have them installed): the benchmarks bench_engine,
-# bench_sim, bench_node, bench_wakeup, programs for measuring in the devel space (README, "Tests and
-# benchmarks"); and the repository's development scripts (scripts/*.sh, count_results.py,
-# plot_*.py, urdf/make_urdf.py), which work on the clone and its workspace.
+# bench_sim, bench_node, bench_wakeup, programs for measuring in the devel space (docs/benchmarks.md);
+# and the repository's development scripts (scripts/*.sh, count_results.py, plot_*.py,
+# urdf/make_urdf.py), which work on the clone and its workspace.
 #catkin_lint: ignore uninstalled_target uninstalled_script
