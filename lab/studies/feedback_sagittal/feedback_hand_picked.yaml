@@ -1,6 +1,6 @@
 # The hand-picked sagittal gains that lab/studies/feedback_sagittal/feedback_sagittal.yaml held until tune_gait's search for the
 # shipped set (lab/studies/feedback_sagittal/nimbro_op_sim_feedback_knees.yaml) replaced them: the start of the feedback searches
-# (tune/nimbro_op_sim_feedback*.yaml). Its own header, as it was:
+# (lab/studies/feedback_*/nimbro_op_sim_feedback*.yaml). Its own header, as it was:
 # Balance feedback, sagittal (beyond the paper; README "Feedback layer"): hand-picked gains, measured,
 # not searched. ON: enabled true; hip pitch and ankle pitch from the fused pitch deviation (PD), and
 # the sagittal step size. config/feedback.yaml stays the default (off); load this one instead, e.g.
