@@ -71,7 +71,7 @@ class Lab(unittest.TestCase):
         print('%d specs load' % len(specs))
         self.assertIn('studies/gait_robust/nimbro_op_sim_robust_d.yaml', specs)
         self.assertIn('studies/feedback_capture/nimbro_op_sim_feedback_capture_all.yaml', specs)
-        self.assertEqual(len(specs), 24)
+        self.assertEqual(len(specs), 26)
 
     def test_robust_b_record_draws_the_same_robots(self):
         """Without servo_scale tune_gait draws the robots it drew before servo_scale existed: stage b's
