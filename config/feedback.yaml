@@ -1,8 +1,8 @@
-# Balance feedback layer (beyond the paper; include/omni_gait/feedback.h, README "Feedback layer
-# (off by default)"). OFF: enabled false - the gait is the open-loop engine, bit for bit, whatever the
+# Balance feedback layer (beyond the paper; include/omni_gait/feedback.h, docs/feedback.md).
+# OFF: enabled false - the gait is the open-loop engine, bit for bit, whatever the
 # gains (test FeedbackBitIdentity.TheShippedFileIsTheEngineWithoutFeedback). The gains are the ones
 # tune_gait found, config/feedback_balance.yaml's (the general set, sagittal and lateral; how they were
-# found and what they buy: that file's header and the README), so that switching this one value on
+# found and what they buy: that file's header and docs/results.md), so that switching this one value on
 # turns the tuned feedback on, live:
 #   rosparam set /gait_node/feedback/enabled true
 # (learning the limit cycle's reference first: the corrections come in over the first ~10 s of
@@ -23,7 +23,8 @@
 #   dead_band deviation the P term ignores (subtracted, continuous) [rad], [0, 0.5]
 #   limit     saturation of the output [rad] (step_timing: [1]); 0 = the action is off, [0, 0.5]
 #   smoothing time constant of the output's first-order low-pass [s]; 0 = none, [0, 1]
-# A positive gain is each action's righting sense (signs: gait-equations.md frames, feedback.h).
+# A positive gain is each action's righting sense (signs: docs/equations.md, "Frames and signs";
+# feedback.h).
 feedback:
   enabled: false            # true: gait_node subscribes to imu (sensor_msgs/Imu) and corrects
   imu_timeout: 0.05         # [s] no good imu sample for longer than this: dropout, corrections fade out within one step
