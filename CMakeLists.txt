@@ -63,6 +63,7 @@ include(cmake/packaging.cmake)  # the engine alone with plain CMake: its install
 # urdfdom (the robot layer) and ODE (the simulator) are needed only by the parts that use them.
 if(OMNI_GAIT_BUILD_SIM OR OMNI_GAIT_BUILD_NODE)
   include(cmake/robot.cmake)  # URDF + robot.yaml -> joints, limits, legs (no ROS)
+  include(cmake/controller.cmake)  # one control period: command, feedback, engine, targets, odometry
 endif()
 if(OMNI_GAIT_BUILD_SIM AND EXISTS "${PROJECT_SOURCE_DIR}/cmake/sim.cmake")
   # The simulator's include dir src/sim lies in the robot layer's src: its headers are included

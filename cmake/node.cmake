@@ -4,7 +4,7 @@ add_library(omni_gait_node_lib STATIC
   src/node/gait_node.cpp)
 target_include_directories(omni_gait_node_lib PUBLIC
   include src ${catkin_INCLUDE_DIRS} ${URDFDOM_INCLUDE_DIRS} ${EIGEN3_INCLUDE_DIR})
-target_link_libraries(omni_gait_node_lib PUBLIC omni_gait_engine omni_gait_robot omni_gait_yaml ${catkin_LIBRARIES} ${URDFDOM_LINK_LIBRARIES})
+target_link_libraries(omni_gait_node_lib PUBLIC omni_gait_engine omni_gait_controller omni_gait_robot omni_gait_yaml ${catkin_LIBRARIES} ${URDFDOM_LINK_LIBRARIES})
 add_dependencies(omni_gait_node_lib ${${PROJECT_NAME}_EXPORTED_TARGETS} ${catkin_EXPORTED_TARGETS})
 
 add_executable(gait_node src/node/gait_node_main.cpp)

@@ -12,7 +12,8 @@ if(pybind11_FOUND AND TARGET omni_gait_sim AND TARGET omni_gait_probe)
     SUFFIX "${PYTHON_MODULE_EXTENSION}" CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})
   target_include_directories(omni_gait_python PRIVATE include src src/sim)
-  target_link_libraries(omni_gait_python PRIVATE pybind11::module omni_gait_probe omni_gait_sim omni_gait_robot omni_gait_yaml)
+  target_link_libraries(omni_gait_python PRIVATE pybind11::module omni_gait_probe omni_gait_controller omni_gait_sim
+  omni_gait_robot omni_gait_yaml)
   install(TARGETS omni_gait_python LIBRARY DESTINATION ${CATKIN_PACKAGE_PYTHON_DESTINATION})
   if(CATKIN_ENABLE_TESTING)
     add_rostest(test/python/python_binding.test DEPENDENCIES omni_gait_python walk_probe gait_pattern)

@@ -6,7 +6,7 @@
 add_library(omni_gait_probe STATIC src/tools/walk_probe_run.cpp)
 set_target_properties(omni_gait_probe PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(omni_gait_probe PUBLIC src/tools PRIVATE include src src/sim)
-target_link_libraries(omni_gait_probe PUBLIC omni_gait_sim omni_gait_yaml omni_gait_robot)
+target_link_libraries(omni_gait_probe PUBLIC omni_gait_sim omni_gait_yaml omni_gait_controller omni_gait_robot)
 add_executable(walk_probe src/tools/walk_probe.cpp)
 target_link_libraries(walk_probe omni_gait_probe)
 set_target_properties(walk_probe PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -328,14 +328,15 @@ def check_simulation(s, pkg, robot, gait_config):
 def probe_arguments(s, gait_path, servo_path, sim_path, robot):
     """walk_probe's command line for scenario s on `robot` (a Robot), without --trace and --json
     (the binding returns both): commands become segments of
-    whole control ticks (command i from gait tick max(1, tick_of(at)) on, as through ROS), cmd_vel /
-    max_velocity the gait velocity (as gait_node's normalizeCommand: the robot description's
-    max_velocity or the default, the gait config's on top), a zero command without walk_in_place a
-    stop."""
+    whole control ticks (command i from gait tick max(1, tick_of(at)) on, as through ROS), the gait
+    velocity V~ from cmd_vel by the controller's command mapping (the binding's normalize_command,
+    gait_node's own: the robot description's max_velocity or the default, the gait config's on
+    top), a zero command without walk_in_place a stop."""
     with open(gait_path) as f:
         gait = yaml.safe_load(f) or {}
     mv = robot.max_velocity()
     mv.update(gait.get('max_velocity') or {})
+    max_velocity = (mv['x'], mv['y'], mv['phi'])
     K = tick_of(s['duration'])
     starts = {}   # walk_probe runs K + 1 ticks: the report uses the gait state of tick K too
     for i, c in enumerate(s['commands']):
@@ -358,7 +359,7 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot):
         if k1 <= k0:
             continue
         c = s['commands'][starts[k0]]
-        v = (c['vx'] / mv['x'], c['vy'] / mv['y'], c['wz'] / mv['phi'])
+        v = _omni_gait.normalize_command((c['vx'], c['vy'], c['wz']), max_velocity)
         T = (k1 - k0) * DT
         if any(x != 0.0 for x in v) or c['walk_in_place']:
             segs.append('%.17g,%.17g,%.17g,%.6f' % (v[0], v[1], v[2], T))

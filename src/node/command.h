@@ -5,6 +5,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
+#include "controller/gait_controller.h"
+
 namespace omni_gait {
 namespace node {
 
@@ -22,10 +24,9 @@ inline CommandCheck checkCommand(const Eigen::Vector3d& used, const Eigen::Vecto
   return CommandCheck::kOk;
 }
 
-/// V~ = command / max_velocity, per axis [1] (the p-norm bound of eq. (20) is the engine's).
-inline Eigen::Vector3d normalizeCommand(const Eigen::Vector3d& si, const Eigen::Vector3d& max_velocity) {
-  return si.cwiseQuotient(max_velocity);
-}
+/// V~ = command / max_velocity, per axis [1]: the controller's command mapping (the p-norm bound
+/// of eq. (20) is the engine's).
+using controller::normalizeCommand;
 
 }  // namespace node
 }  // namespace omni_gait

@@ -59,6 +59,53 @@ std::uint8_t toMsg(Support s) {
   return omni_gait::GaitState::SUPPORT_DOUBLE;
 }
 
+/// ~state's fields from one tick's record (GaitNode::tick; the stamp is the caller's):
+/// `in_place` ~walk_in_place, `rejected_commands` the cmd_vel messages refused so far.
+void fillState(const controller::ControllerOutput& tick, bool in_place, std::uint64_t rejected_commands,
+               omni_gait::GaitState* msg) {
+  const GaitOutput& out = tick.gait;
+  msg->motion_state = toMsg(out.state);
+  msg->support_leg = toMsg(out.support);
+  msg->tau = out.tau;
+  msg->vx = out.V.x();
+  msg->vy = out.V.y();
+  msg->vphi = out.V.z();
+  msg->blend = out.blend;
+  msg->walk_in_place = in_place;
+  msg->rejected_inputs = rejected_commands + out.rejected_inputs;
+  const FeedbackState& fs = tick.feedback;
+  msg->feedback_status = toMsg(fs.status);
+  msg->feedback_gate = fs.gate;
+  msg->fused_pitch = fs.fused.pitch;
+  msg->fused_roll = fs.fused.roll;
+  msg->fused_pitch_rate = fs.rate.x();
+  msg->fused_roll_rate = fs.rate.y();
+  msg->reference_pitch = fs.reference[0];
+  msg->reference_roll = fs.reference[1];
+  msg->reference_confidence = fs.confidence;
+  msg->deviation_pitch = fs.deviation.x();
+  msg->deviation_roll = fs.deviation.y();
+  msg->feedback_learning = fs.learning;
+  msg->feedback_dropouts = fs.dropouts;
+  msg->feedback_rejected_samples = fs.rejected_samples;
+  const FeedbackCorrection& fc = fs.correction;
+  msg->correction_arm_pitch = fc.arm_pitch;
+  msg->correction_arm_roll = fc.arm_roll;
+  msg->correction_leg_pitch = fc.leg_pitch;
+  msg->correction_leg_roll = fc.leg_roll;
+  msg->correction_foot_pitch = fc.foot_pitch;
+  msg->correction_foot_roll = fc.foot_roll;
+  msg->correction_support_foot_pitch = fc.support_foot_pitch;
+  msg->correction_support_foot_roll = fc.support_foot_roll;
+  msg->correction_phase_rate = fc.phase_rate;
+  msg->correction_step_sagittal = fc.step_sagittal;
+  msg->correction_step_lateral = fc.step_lateral;
+  msg->correction_place_pitch_right = fc.place_pitch_right;
+  msg->correction_place_roll_right = fc.place_roll_right;
+  msg->correction_place_pitch_left = fc.place_pitch_left;
+  msg->correction_place_roll_left = fc.place_roll_left;
+}
+
 }  // namespace
 
 GaitNode::GaitNode(const ros::NodeHandle& nh, const ros::NodeHandle& pnh) : nh_(nh), pnh_(pnh) {}
@@ -101,8 +148,11 @@ bool GaitNode::init(std::string* error) {
       return false;
     }
   }
+  // Output layout: right leg, left leg, then the arm joints present (the robot layer's).
+  layout_ = robot::targetLayout(robot_);
   try {
-    engine_.reset(new GaitEngine(valid, options_));
+    controller_.reset(new controller::GaitController(valid, options_, BalanceFeedback(), layout_,
+                                                     params_.node.max_velocity));
   } catch (const std::invalid_argument& e) {
     *error = e.what();
     return false;
@@ -117,11 +167,11 @@ bool GaitNode::init(std::string* error) {
       return false;
     }
   }
-  feedback_ = BalanceFeedback(valid_feedback);
+  controller_->feedback() = BalanceFeedback(valid_feedback);
   const std::string& reference = params_.node.feedback_reference.value;
   if (!reference.empty()) {
     std::string why;
-    if (!loadReferenceYaml(reference, &feedback_.reference(), &why)) {
+    if (!loadReferenceYaml(reference, &controller_->feedback().reference(), &why)) {
       *error = "invalid parameter ~feedback_reference: " + why;
       return false;
     }
@@ -154,8 +204,6 @@ bool GaitNode::init(std::string* error) {
       else pnh_.setParam(name, publishedParamValue(params_, name));
     }
 
-  // Output layout: right leg, left leg, then the arm joints present (the robot layer's).
-  layout_ = robot::targetLayout(robot_);
   js_index_.clear();
   for (std::size_t i = 0; i < layout_.slots.size(); ++i) js_index_[layout_.names[i]] = i;
   js_positions_.assign(layout_.slots.size(), std::nan(""));
@@ -669,7 +717,7 @@ void GaitNode::tickAt(const ros::Time& now, ros::Time* last, ros::Time* next) {
   if (dt < 0.0 || dt > 1.0) {  // clock jumped (simulation reset, system clock set)
     dt = 0.0;
     *next = now;
-    odometry_.reset();
+    controller_->resetOdometry();
   }
   tick(now, dt);
   *last = now;
@@ -681,9 +729,10 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   bool fresh_config = false;
   const Live& live = live_buffer_.read(&fresh_config);
   if (fresh_config) {
-    engine_->setConfig(live.gait);
-    feedback_.setConfig(live.feedback);
+    controller_->setConfig(live.gait);
+    controller_->setFeedbackConfig(live.feedback);
   }
+  controller_->setMaxVelocity(live.max_velocity);
 
   const Command& cmd = cmd_buffer_.read();
   const double age = (now - cmd.received).toSec();
@@ -691,11 +740,11 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   const bool active = cmd.seq != 0 && age <= live.cmd_timeout && age >= -1.0;
   // While the start blend runs the engine stays halted: commands wait until the robot stands.
   const bool blending = blend_.active();
-  GaitInput in;
-  in.velocity = active && !blending ? normalizeCommand(cmd.si, live.max_velocity) : Eigen::Vector3d::Zero();
-  const bool moving = !in.velocity.isZero(0.0);
   const bool in_place = walk_in_place_.load(std::memory_order_relaxed);
-  in.walk = !blending && (moving || in_place);
+  controller::ControllerInput in;
+  in.si = active && !blending;  // cmd_vel mapped by max_velocity; else a zero V~
+  if (in.si) in.command = cmd.si;
+  in.walk = !blending && in_place;  // and while the command is not zero (walk_on_command)
   // Balance feedback: the newest imu sample (if one came since the last tick) against the
   // engine's previous output; inactive (and the engine open loop, bit-identical) while off.
   // In simulated time the tick at t waits (at most kImuWaitWall) for sim_node's imu sample stamped
@@ -710,81 +759,39 @@ void GaitNode::tick(const ros::Time& now, double dt) {
   }
   bool fresh_imu = false;
   const ImuData& imu = imu_buffer_.read(&fresh_imu);
-  in.feedback = feedback_.step(dt, fresh_imu && imu.seq != 0 ? &imu.sample : nullptr, last_out_);
+  in.imu = fresh_imu && imu.seq != 0 ? &imu.sample : nullptr;
+  const controller::ControllerOutput& out = controller_->step(dt, in);
   if (reference_request_.load(std::memory_order_acquire) == 1) {  // ~save_feedback_reference
-    reference_copy_ = feedback_.reference();  // fixed size, no allocation
+    reference_copy_ = controller_->feedback().reference();  // fixed size, no allocation
     reference_request_.store(2, std::memory_order_release);
   }
-  const GaitOutput out = engine_->step(dt, in);
-  last_out_ = out;
-  position_limited_[0].store(engine_->positionLimitedTicks(Side::kRight), std::memory_order_relaxed);
-  position_limited_[1].store(engine_->positionLimitedTicks(Side::kLeft), std::memory_order_relaxed);
+  const GaitEngine& engine = controller_->engine();
+  position_limited_[0].store(engine.positionLimitedTicks(Side::kRight), std::memory_order_relaxed);
+  position_limited_[1].store(engine.positionLimitedTicks(Side::kLeft), std::memory_order_relaxed);
 
   // This tick's messages go into the next free slot of the FIFO to the publisher thread; when
   // none is free they are filled all the same (into overflow_, discarded) and counted.
   TickMessages* slot = outbox_->back();
   TickMessages& msg = slot ? *slot : overflow_;
   sensor_msgs::JointState& joints_msg = msg.joints;
-  omni_gait::GaitState& state_msg = msg.state;
   nav_msgs::Odometry& odom_msg = msg.odom;
 
   joints_msg.header.stamp = now;
-  robot::targets(layout_, out, joints_msg.position.data());  // sign x gait angle + offset
+  std::copy(out.targets.begin(), out.targets.end(), joints_msg.position.begin());  // sign x gait angle + offset
   if (blending) blend_.apply(dt, joints_msg.position.data());  // from the measured joints
 
-  state_msg.header.stamp = now;
-  state_msg.motion_state = toMsg(out.state);
-  state_msg.support_leg = toMsg(out.support);
-  state_msg.tau = out.tau;
-  state_msg.vx = out.V.x();
-  state_msg.vy = out.V.y();
-  state_msg.vphi = out.V.z();
-  state_msg.blend = out.blend;
-  state_msg.walk_in_place = in_place;
-  state_msg.rejected_inputs = rejected_.load(std::memory_order_relaxed) + out.rejected_inputs;
-  const FeedbackState& fs = feedback_.state();
-  state_msg.feedback_status = toMsg(fs.status);
-  state_msg.feedback_gate = fs.gate;
-  state_msg.fused_pitch = fs.fused.pitch;
-  state_msg.fused_roll = fs.fused.roll;
-  state_msg.fused_pitch_rate = fs.rate.x();
-  state_msg.fused_roll_rate = fs.rate.y();
-  state_msg.reference_pitch = fs.reference[0];
-  state_msg.reference_roll = fs.reference[1];
-  state_msg.reference_confidence = fs.confidence;
-  state_msg.deviation_pitch = fs.deviation.x();
-  state_msg.deviation_roll = fs.deviation.y();
-  state_msg.feedback_learning = fs.learning;
-  state_msg.feedback_dropouts = fs.dropouts;
-  state_msg.feedback_rejected_samples = fs.rejected_samples;
-  const FeedbackCorrection& fc = fs.correction;
-  state_msg.correction_arm_pitch = fc.arm_pitch;
-  state_msg.correction_arm_roll = fc.arm_roll;
-  state_msg.correction_leg_pitch = fc.leg_pitch;
-  state_msg.correction_leg_roll = fc.leg_roll;
-  state_msg.correction_foot_pitch = fc.foot_pitch;
-  state_msg.correction_foot_roll = fc.foot_roll;
-  state_msg.correction_support_foot_pitch = fc.support_foot_pitch;
-  state_msg.correction_support_foot_roll = fc.support_foot_roll;
-  state_msg.correction_phase_rate = fc.phase_rate;
-  state_msg.correction_step_sagittal = fc.step_sagittal;
-  state_msg.correction_step_lateral = fc.step_lateral;
-  state_msg.correction_place_pitch_right = fc.place_pitch_right;
-  state_msg.correction_place_roll_right = fc.place_roll_right;
-  state_msg.correction_place_pitch_left = fc.place_pitch_left;
-  state_msg.correction_place_roll_left = fc.place_roll_left;
+  msg.state.header.stamp = now;
+  fillState(out, in_place, rejected_.load(std::memory_order_relaxed), &msg.state);
 
   // Open-loop odometry: the smoothed gait velocity in SI, integrated in the plane (midpoint yaw).
-  const Eigen::Vector3d v = out.V.cwiseProduct(live.max_velocity);  // [m/s, m/s, rad/s]
-  odometry_.updateOpenLoop(v, dt);
   odom_msg.header.stamp = now;
-  odom_msg.pose.pose.position.x = odometry_.x();
-  odom_msg.pose.pose.position.y = odometry_.y();
-  odom_msg.pose.pose.orientation.z = std::sin(0.5 * odometry_.yaw());
-  odom_msg.pose.pose.orientation.w = std::cos(0.5 * odometry_.yaw());
-  odom_msg.twist.twist.linear.x = v.x();
-  odom_msg.twist.twist.linear.y = v.y();
-  odom_msg.twist.twist.angular.z = v.z();
+  odom_msg.pose.pose.position.x = out.x;
+  odom_msg.pose.pose.position.y = out.y;
+  odom_msg.pose.pose.orientation.z = std::sin(0.5 * out.yaw);
+  odom_msg.pose.pose.orientation.w = std::cos(0.5 * out.yaw);
+  odom_msg.twist.twist.linear.x = out.velocity.x();
+  odom_msg.twist.twist.linear.y = out.velocity.y();
+  odom_msg.twist.twist.angular.z = out.velocity.z();
 
   if (slot) outbox_->push();
   else unpublished_.fetch_add(1, std::memory_order_relaxed);

@@ -64,9 +64,9 @@
 #include <unordered_map>
 #include <vector>
 
+#include "controller/gait_controller.h"
 #include "node/inline_queue.h"
 #include "node/node_params.h"
-#include "node/odometry.h"
 #include "node/realtime_buffer.h"
 #include "node/spsc_queue.h"
 #include "node/start_blend.h"
@@ -173,7 +173,8 @@ class GaitNode {
   robot::RobotModel robot_;
   ParamSet params_;  // the last valid set (parameter thread only after init)
   EngineOptions options_;  // fixed after init
-  std::unique_ptr<GaitEngine> engine_;
+  // The control period (command mapping, balance feedback, engine, targets, odometry), built in init.
+  std::unique_ptr<controller::GaitController> controller_;
   robot::TargetLayout layout_;  // joint_targets: names and where each value comes from
   bool sim_time_ = false;
   ros::Duration period_;
@@ -226,11 +227,6 @@ class GaitNode {
   std::vector<double> halt_targets_, max_speed_;  // per slot, in joint_targets' signs
   std::atomic<bool> started_{false};
   bool lost_subscriber_ = false;  // parameter thread
-
-  // Tick state (control thread only), pre-allocated.
-  Odometry odometry_;  // ~odom, open loop
-  BalanceFeedback feedback_;  // the balance feedback (control thread after init)
-  GaitOutput last_out_{};     // the engine's previous output, for the feedback
 
   // Control thread -> publisher thread: each tick's messages, in order.
   std::unique_ptr<SpscQueue<TickMessages>> outbox_;  // built in init (its size needs ~rate)

@@ -21,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/gait_controller.h"
 #include "omni_gait/engine.h"
 #include "mesh_bounds.h"
 #include "robot/robot_model.h"
@@ -94,7 +95,25 @@ Eigen::Vector3d vector3(const std::vector<double>& v, const char* what) {
   return Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
-/// The engine with its configuration and, given a URDF, the robot layer's joint targets.
+/// The command mapping's max_velocity [m/s, m/s, rad/s]: 3 positive finite speeds.
+Eigen::Vector3d maxVelocity(const std::vector<double>& v) {
+  const Eigen::Vector3d m = vector3(v, "max_velocity");
+  for (int i = 0; i < 3; ++i)
+    if (!(m[i] > 0.0) || !std::isfinite(m[i])) fail("max_velocity must be positive and finite, got " + std::to_string(m[i]));
+  return m;
+}
+
+/// A finite command (3).
+Eigen::Vector3d command3(const std::vector<double>& v) {
+  const Eigen::Vector3d c = vector3(v, "command");
+  if (!c.allFinite()) fail("command must be finite");
+  return c;
+}
+
+std::vector<double> list3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+/// The engine with its configuration and, given a URDF, the robot layer's joint targets: a tick of
+/// the controller (src/controller/gait_controller.h) at V~ as given, without feedback.
 class PyGaitEngine {
  public:
   PyGaitEngine(const std::string& config, const std::string& urdf, const std::string& robot,
@@ -112,16 +131,22 @@ class PyGaitEngine {
       opt.arms = arms_;
     }
     opt.pure = pure;
-    engine_ = std::make_unique<omni_gait::GaitEngine>(gait_, opt);  // std::invalid_argument -> ValueError
-    q_.resize(layout_.slots.size());
+    // std::invalid_argument -> ValueError. max_velocity: the controller's odometry only (V~ is given).
+    controller_ = std::make_unique<omni_gait::controller::GaitController>(gait_, opt, omni_gait::BalanceFeedback(),
+                                                                          layout_, model_.max_velocity);
+    engine_ = &controller_->engine();
   }
 
   /// One tick: dt [s], normalized gait velocity V~ (3), walk.
   py::dict step(double dt, const std::vector<double>& velocity, bool walk) {
-    omni_gait::GaitInput in;
-    in.velocity = vector3(velocity, "velocity");
-    in.walk = walk;
-    const omni_gait::GaitOutput out = engine_->step(dt, in);
+    omni_gait::controller::ControllerInput in;
+    in.command = vector3(velocity, "velocity");
+    in.si = false;               // V~ as given
+    in.walk = walk;              // walk alone decides
+    in.walk_on_command = false;
+    in.feedback = false;         // open loop
+    const omni_gait::controller::ControllerOutput& tick = controller_->step(dt, in);
+    const omni_gait::GaitOutput& out = tick.gait;
     py::dict d;
     d["tau"] = out.tau;
     d["V"] = vec(out.V.data(), 3);
@@ -141,10 +166,7 @@ class PyGaitEngine {
     d["arms"] = arms;
     d["leg_params"] = leg_params;
     d["rejected_inputs"] = out.rejected_inputs;
-    if (!layout_.slots.empty()) {
-      omni_gait::robot::targets(layout_, out, q_.data());
-      d["targets"] = vec(q_);
-    }
+    if (!layout_.slots.empty()) d["targets"] = vec(tick.targets);
     return d;
   }
 
@@ -175,8 +197,8 @@ class PyGaitEngine {
   omni_gait::ArmConfig arms_;
   omni_gait::robot::RobotModel model_;
   omni_gait::robot::TargetLayout layout_;
-  std::unique_ptr<omni_gait::GaitEngine> engine_;
-  std::vector<double> q_;
+  std::unique_ptr<omni_gait::controller::GaitController> controller_;
+  omni_gait::GaitEngine* engine_ = nullptr;  // the controller's
 };
 
 /// The simulator core with its configuration files.
@@ -363,6 +385,24 @@ Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
       .def("reset", &PySimulator::reset, "The robot back in its start pose")
       .def_property_readonly("dt", &PySimulator::dt, "Physics step [s]")
       .def_property_readonly("joint_names", &PySimulator::jointNames, "Joint names in the simulator's order");
+
+  m.def("normalize_command",
+        [](const std::vector<double>& command, const std::vector<double>& max_velocity) {
+          return list3(omni_gait::controller::normalizeCommand(command3(command), maxVelocity(max_velocity)));
+        },
+        py::arg("command"), py::arg("max_velocity"), R"doc(
+The command mapping of gait_node, eq. (20): cmd_vel (linear.x, linear.y, angular.z) [m/s, m/s,
+rad/s] divided by max_velocity (x, y, phi) per axis: the normalized gait velocity target V~ [1]
+that the engine gets (it bounds V~ itself, see bounded_command). ValueError on a non-finite
+command or a max_velocity not positive.)doc");
+  m.def("bounded_command",
+        [](const std::vector<double>& command, const std::vector<double>& max_velocity, double p) {
+          if (!(p > 0.0) || !std::isfinite(p)) fail("p must be positive and finite");
+          return list3(omni_gait::controller::boundedCommand(command3(command), maxVelocity(max_velocity), p));
+        },
+        py::arg("command"), py::arg("max_velocity"), py::arg("p") = omni_gait::GaitConfig{}.C21, R"doc(
+Eq. (20) whole: V~ of normalize_command divided by its p-norm ||V~||_p when that exceeds 1 (p =
+C21, Table I's 3.5 by default): the bounded target V^ the engine slews towards.)doc");
 
   m.def("walk_probe", &walkProbe, py::arg("args"), py::arg("trace") = false, py::arg("report") = false,
         py::arg("timeout") = 0.0, R"doc(

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "controller/gait_controller.h"
 #include "robot/robot_model.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback.h"
@@ -285,10 +286,11 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
   }
   omni_gait::FeedbackConfig feedback_cfg;
   if (!feedback_path.empty() && !omni_gait::loadFeedbackYaml(feedback_path, &feedback_cfg, &err)) fail(err);
-  omni_gait::BalanceFeedback feedback(feedback_cfg);
+  omni_gait::BalanceFeedback feedback_start(feedback_cfg);  // the controller's (below)
   // A recorded reference (--save-reference of an earlier walk): the corrections act from the
   // first steps instead of after the reference is learned.
-  if (!reference_path.empty() && !omni_gait::loadReferenceYaml(reference_path, &feedback.reference(), &err)) fail(err);
+  if (!reference_path.empty() && !omni_gait::loadReferenceYaml(reference_path, &feedback_start.reference(), &err))
+    fail(err);
   const bool closed_loop = !feedback_path.empty();
   // The feedback's extremes over the run, for the summary.
   double fb_max_dev[2] = {0, 0}, fb_max_corr[omni_gait::FeedbackCorrection::kSize - 1] = {};
@@ -316,16 +318,23 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     if (!omni_gait::robot::parseRobot(urdf_xml, rc, &robot, &err, &notes)) fail(urdf_path + ": " + err);
   }
   const omni_gait::EngineOptions opt = omni_gait::robot::engineOptions(robot, arms, omni_gait::EngineOptions{}.max_joint_speed);
-  std::unique_ptr<omni_gait::GaitEngine> engine_ptr;
+  // The robot layer's layout of the targets (URDF names, sign and zero offset per joint).
+  const omni_gait::robot::TargetLayout layout = omni_gait::robot::targetLayout(robot);
+  // The control period as gait_node's: the engine, the feedback, the targets (V~ is given, not
+  // cmd_vel: max_velocity only scales the controller's odometry, which this run does not use).
+  std::unique_ptr<omni_gait::controller::GaitController> controller_ptr;
   omni_gait::GaitConfig no_lift = gait;
   no_lift.C6 = no_lift.C7 = no_lift.C8 = no_lift.C9 = 0.0;
   omni_gait::ValidConfig valid_gait, valid_no_lift;
   try {
-    engine_ptr = std::make_unique<omni_gait::GaitEngine>(soft_start ? no_lift : gait, opt);
+    controller_ptr = std::make_unique<omni_gait::controller::GaitController>(soft_start ? no_lift : gait, opt,
+                                                                             feedback_start, layout, robot.max_velocity);
   } catch (const std::invalid_argument& e) {
     fail(e.what());
   }
-  omni_gait::GaitEngine& engine = *engine_ptr;
+  omni_gait::controller::GaitController& controller = *controller_ptr;
+  const omni_gait::GaitEngine& engine = controller.engine();
+  const omni_gait::BalanceFeedback& feedback = controller.feedback();
   {
     omni_gait::ConfigError ce;
     if (!omni_gait::ValidConfig::make(gait, engine.options(), &valid_gait, &ce) ||
@@ -335,13 +344,17 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     if (!valid_gait.describeTimeScale().empty()) out_text.print("note: %s\n", valid_gait.describeTimeScale().c_str());
   }
   int soft_starts = 0;
-  omni_gait::GaitOutput out = engine.step(1.0 / rate, omni_gait::GaitInput{});
-  // The robot layer's layout of the targets (URDF names, sign and zero offset per joint); the
-  // simulator starts in the halt pose it gives, with sim.yaml's start_positions on top (as
-  // sim_node), and takes the joints' roles (servo settings, preset, the legs' self-collision).
-  const omni_gait::robot::TargetLayout layout = omni_gait::robot::targetLayout(robot);
-  std::vector<double> q_urdf(layout.slots.size());
-  omni_gait::robot::targets(layout, out, q_urdf.data());
+  // Every tick's input: V~ as given (no command mapping), the walk flag alone decides.
+  omni_gait::controller::ControllerInput in;
+  in.si = false;
+  in.walk_on_command = false;
+  in.feedback = false;
+  controller.step(1.0 / rate, in);  // the halt pose (halted, V~ = 0, no feedback)
+  const omni_gait::GaitOutput& out = controller.output().gait;  // the last tick's engine output
+  // The targets of the last tick; the simulator starts in the halt pose they give, with sim.yaml's
+  // start_positions on top (as sim_node), and takes the joints' roles (servo settings, preset,
+  // the legs' self-collision).
+  const std::vector<double>& q_urdf = controller.output().targets;
   {
     std::map<std::string, double> start;
     for (std::size_t i = 0; i < layout.names.size(); ++i) start[layout.names[i]] = q_urdf[i];
@@ -422,8 +435,6 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
     Eigen::Vector2d body_disp = Eigen::Vector2d::Zero();
     double yaw_total = 0;
     Eigen::Isometry3d prev = sim->state().base;
-    omni_gait::GaitInput in;
-    in.velocity = seg.v;
     const int ticks = static_cast<int>(std::lround(seg.duration / tick));
     for (int n = 0; n < ticks; ++n) {
       if (++ticks_run % 100 == 0) stopEarlyIfAsked();
@@ -446,41 +457,45 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
         in.walk = false;  // emulated engine change: a stop, once begun, ends in the halt pose
         ++held_ticks;
       }
-      in.velocity = seg.v;
+      in.command = seg.v;
       if (start_in_place && (last_state == omni_gait::MotionState::kHalted || last_state == omni_gait::MotionState::kStarting ||
                              t - started_at < in_place_time - 1e-9))
-        in.velocity.setZero();  // emulated engine change: accelerate only after the first step
+        in.command.setZero();  // emulated engine change: accelerate only after the first step
       // --feedback-from: no feedback step before it (run_scenario's in-process backend: gait_node's
       // first tick is the first /clock after 0, this run's tick 0 has no counterpart there).
-      if (closed_loop && t >= feedback_from - 1e-9) {
+      in.feedback = closed_loop && t >= feedback_from - 1e-9;
+      in.imu = nullptr;
+      omni_gait::ImuSample sample;
+      if (in.feedback) {
         // The simulator's IMU (base_link, as sim_node publishes it): orientation in the world,
         // angular velocity in the body frame; none inside an --imu-dropout window.
         bool dropped = false;
         for (const auto& w : imu_dropouts) dropped = dropped || (t >= w.first - 1e-9 && t < w.second - 1e-9);
         const omni_gait_sim::SimState& now = sim->state();
-        omni_gait::ImuSample sample;
         sample.orientation = Eigen::Quaterniond(now.imu_orientation);  // relative to gravity, as sim_node's imu
         sample.angular_velocity = now.base.linear().transpose() * now.base_angular_velocity;
-        in.feedback = feedback.step(tick, dropped ? nullptr : &sample, out);
+        if (!dropped) in.imu = &sample;
+      }
+      // The feedback (against the last output), the engine, the targets.
+      const omni_gait::GaitInput& given = controller.step(tick, in).input;
+      if (in.feedback) {
         const omni_gait::FeedbackState& fs = feedback.state();
         if (fs.status == omni_gait::FeedbackStatus::kOk && fs.confidence > 0.0)
           for (int i = 0; i < 2; ++i) fb_max_dev[i] = std::max(fb_max_dev[i], std::fabs(fs.deviation[i]));
         for (int i = 0; i < omni_gait::FeedbackCorrection::kSize - 1; ++i)
-          fb_max_corr[i] = std::max(fb_max_corr[i], std::fabs(in.feedback[i]));
-        fb_active_ticks += in.feedback.active;
+          fb_max_corr[i] = std::max(fb_max_corr[i], std::fabs(given.feedback[i]));
+        fb_active_ticks += given.feedback.active;
       }
-      out = engine.step(tick, in);
       if (last_state == omni_gait::MotionState::kHalted && out.state != omni_gait::MotionState::kHalted) started_at = t;
       if (soft_start && last_state == omni_gait::MotionState::kHalted && out.state != omni_gait::MotionState::kHalted) {
-        engine.setConfig(valid_gait);  // lift and push slew in from this start on
+        controller.setConfig(valid_gait);  // lift and push slew in from this start on
         ++soft_starts;
       }
       if (out.state == omni_gait::MotionState::kHalted && last_state != omni_gait::MotionState::kHalted) {
         halted_since = t + tick;
-        if (soft_start) engine.setConfig(valid_no_lift);  // slews out while standing
+        if (soft_start) controller.setConfig(valid_no_lift);  // slews out while standing
       }
       last_state = out.state;
-      omni_gait::robot::targets(layout, out, q_urdf.data());
       for (std::size_t i = 0; i < q_urdf.size(); ++i)
         if (target_idx[i] >= 0) sim->setTarget(target_idx[i], q_urdf[i]);
       // Heating and gear shock (the paper's other effects of compliance): per physics step the
@@ -544,7 +559,7 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
                      t, p.x(), p.y(), p.z(), yaw, tiltOf(st.base), out.tau, out.V.x(), out.V.y(), out.V.z(),
                      out.legs[0].hip_pitch, gaitAngle(0, 2, st.position[leg_idx[0][2]]), out.legs[0].knee,
                      gaitAngle(0, 3, st.position[leg_idx[0][3]]), static_cast<int>(out.state), out.blend, roll, pitch, vh.x(),
-                     vh.y(), st.base_angular_velocity.z(), in.walk ? 1 : 0, out.legs[0].ankle_pitch,
+                     vh.y(), st.base_angular_velocity.z(), given.walk ? 1 : 0, out.legs[0].ankle_pitch,
                      gaitAngle(0, 4, st.position[leg_idx[0][4]]), out.legs[0].hip_roll, gaitAngle(0, 1, st.position[leg_idx[0][1]]), k,
                      fused.pitch, fused.roll, fb_ref_pitch, fb_ref_roll, fb.gate, fb.correction.leg_pitch,
                      fb.correction.foot_pitch, fb.correction.step_sagittal, fb.correction.leg_roll,

@@ -95,6 +95,58 @@ class Engine(unittest.TestCase):
             eng.step(0.01, [1.0, 0.0])
 
 
+class Command(unittest.TestCase):
+    """The command mapping is the controller's (gait_node's): cmd_vel / max_velocity per axis, then
+    eq. (20)'s p-norm bound in the engine; run_scenario's in-process segments use it."""
+    MV = (0.3, 0.1, 0.8)
+
+    def test_normalize_command_divides_by_max_velocity_exactly(self):
+        for cmd in ((0.15, -0.05, 0.4), (0.0, 0.0, 0.0), (1.2, 0.3, -2.0), (-0.07, 0.011, 0.0)):
+            v = omni_gait.normalize_command(cmd, self.MV)
+            self.assertEqual(list(v), [c / m for c, m in zip(cmd, self.MV)])
+        for bad, mv, msg in (((1.0, 0.0), self.MV, '3 components'), ((float('nan'), 0, 0), self.MV, 'finite'),
+                             ((0.1, 0, 0), (0.3, 0.0, 0.8), 'max_velocity must be positive')):
+            with self.assertRaisesRegex(ValueError, msg):
+                omni_gait.normalize_command(bad, mv)
+
+    def test_bounded_command_is_equation_20_and_what_the_engine_walks(self):
+        p = omni_gait.GaitEngine(CONFIG).config['C21']
+        for cmd in ((0.6, 0.1, 0.5), (0.1, 0.02, 0.1), (-0.45, -0.12, -1.1)):
+            v = omni_gait.normalize_command(cmd, self.MV)
+            norm = sum(abs(x) ** p for x in v) ** (1.0 / p)
+            b = omni_gait.bounded_command(cmd, self.MV, p)
+            if norm > 1.0:
+                for x, y in zip(b, v):
+                    self.assertAlmostEqual(x, y / norm, places=12)
+            else:
+                self.assertEqual(list(b), list(v))
+            eng = omni_gait.GaitEngine(CONFIG)
+            for _ in range(1500):
+                out = eng.step(0.01, v, walk=True)
+            for x, y in zip(out['V'], b):
+                self.assertAlmostEqual(x, y, places=12)
+
+    def test_run_scenarios_segments_are_the_mapping(self):
+        import yaml
+        from omni_gait import scenario
+        from omni_gait.robot import as_robot
+        pkg = omni_gait.share()
+        robot = as_robot(None, pkg)
+        s = scenario.load_scenario(os.path.join(pkg, 'test', 'scenarios', 'curve.yaml'), pkg, robot)
+        args = scenario.probe_arguments(s, CONFIG, SERVO, SIM, robot)
+        segs = [args[i + 1] for i, a in enumerate(args) if a == '--segment' and not args[i + 1].startswith('stop')]
+        mv = robot.max_velocity()   # the robot's, the gait config's on top (as gait_node)
+        with open(CONFIG) as f:
+            mv.update(yaml.safe_load(f).get('max_velocity') or {})
+        expect = []
+        for c in s['commands']:
+            v = (c['vx'] / mv['x'], c['vy'] / mv['y'], c['wz'] / mv['phi'])   # gait_node: cmd_vel / max_velocity
+            if any(x != 0.0 for x in v) or c['walk_in_place']:
+                expect.append(','.join('%.17g' % x for x in v))
+        self.assertTrue(segs)
+        self.assertEqual([sg.rsplit(',', 1)[0] for sg in segs], expect)
+
+
 class Walk(unittest.TestCase):
     def test_engine_and_simulator_are_walk_probe_bit_for_bit(self):
         """Forward at V~ 1 for 3 s, from the halt pose: every trace row of walk_probe, as it prints
