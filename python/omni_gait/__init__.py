@@ -6,6 +6,8 @@
 
 GaitEngine and Simulator are the C++ classes of gait_pattern, walk_probe and sim_node (a pybind11
 binding, the extension module omni_gait._omni_gait), so their numbers are the tools' bit for bit;
+GaitController is gait_node's whole tick (command mapping, balance feedback on an IMU sample, engine,
+targets, odometry), the C++ class gait_node and walk_probe call;
 walk_probe(args) is the walk_probe command line's run in this process (trace and report returned);
 normalize_command(cmd_vel, max_velocity) is gait_node's command mapping (the controller's, V~ of
 eq. (20)), bounded_command(cmd_vel, max_velocity, p) that with the p-norm bound (V^).
@@ -13,9 +15,10 @@ eq. (20)), bounded_command(cmd_vel, max_velocity, p) that with the p-norm bound 
 """
 import os
 
-from ._omni_gait import GaitEngine, Simulator, bounded_command, normalize_command, walk_probe  # noqa: F401
+from ._omni_gait import (GaitController, GaitEngine, Simulator, bounded_command, normalize_command,  # noqa: F401
+                         walk_probe)
 
-__all__ = ['GaitEngine', 'Simulator', 'walk_probe', 'normalize_command', 'bounded_command', 'share']
+__all__ = ['GaitEngine', 'GaitController', 'Simulator', 'walk_probe', 'normalize_command', 'bounded_command', 'share']
 
 
 def share(*parts):

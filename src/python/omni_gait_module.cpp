@@ -112,12 +112,36 @@ Eigen::Vector3d command3(const std::vector<double>& v) {
 
 std::vector<double> list3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
-/// The engine with its configuration and, given a URDF, the robot layer's joint targets: a tick of
-/// the controller (src/controller/gait_controller.h) at V~ as given, without feedback.
-class PyGaitEngine {
+/// FeedbackCorrection's values by name, in its order ([rad]; phase_rate [1]).
+const char* const kCorrectionNames[omni_gait::FeedbackCorrection::kSize] = {
+    "leg_pitch", "leg_roll", "foot_pitch", "foot_roll", "support_foot_pitch", "support_foot_roll",
+    "arm_pitch", "arm_roll", "step_sagittal", "step_lateral", "phase_rate", "place_pitch_right",
+    "place_roll_right", "place_pitch_left", "place_roll_left", "speed_margin"};
+
+const char* feedbackStatusName(omni_gait::FeedbackStatus s) {
+  switch (s) {
+    case omni_gait::FeedbackStatus::kDisabled: return "disabled";
+    case omni_gait::FeedbackStatus::kOk: return "ok";
+    case omni_gait::FeedbackStatus::kNoSignal: return "no signal";
+  }
+  return "?";
+}
+
+py::dict correctionDict(const omni_gait::FeedbackCorrection& c) {
+  py::dict d;
+  d["active"] = c.active;
+  for (int i = 0; i < omni_gait::FeedbackCorrection::kSize; ++i) d[kCorrectionNames[i]] = c[i];
+  return d;
+}
+
+/// The controller (src/controller/gait_controller.h) with its configuration: the engine, the
+/// balance feedback and, given a URDF, the robot layer's joint targets. GaitEngine and
+/// GaitController are its two faces.
+class PyController {
  public:
-  PyGaitEngine(const std::string& config, const std::string& urdf, const std::string& robot,
-               const std::map<std::string, double>& params, bool pure) {
+  PyController(const std::string& config, const std::string& urdf, const std::string& robot,
+               const std::map<std::string, double>& params, bool pure, const std::string& feedback,
+               const std::string& reference, const std::vector<double>& max_velocity) {
     std::string err;
     if (!config.empty() && !omni_gait::loadConfigYaml(config, &gait_, &arms_, &err)) fail(err);
     for (const auto& kv : params) setParam(kv.first, kv.second, &gait_, &arms_);
@@ -131,42 +155,80 @@ class PyGaitEngine {
       opt.arms = arms_;
     }
     opt.pure = pure;
-    // std::invalid_argument -> ValueError. max_velocity: the controller's odometry only (V~ is given).
-    controller_ = std::make_unique<omni_gait::controller::GaitController>(gait_, opt, omni_gait::BalanceFeedback(),
-                                                                          layout_, model_.max_velocity);
+    omni_gait::FeedbackConfig feedback_cfg;
+    if (!feedback.empty() && !omni_gait::loadFeedbackYaml(feedback, &feedback_cfg, &err)) fail(err);
+    omni_gait::BalanceFeedback balance(feedback_cfg);  // std::invalid_argument -> ValueError
+    if (!reference.empty()) {
+      if (feedback.empty()) fail("reference= needs feedback=");
+      if (!omni_gait::loadReferenceYaml(reference, &balance.reference(), &err)) fail(err);
+    }
+    // max_velocity: the robot description's (the default without one) unless given.
+    const Eigen::Vector3d mv = max_velocity.empty() ? model_.max_velocity : maxVelocity(max_velocity);
+    controller_ = std::make_unique<omni_gait::controller::GaitController>(gait_, opt, balance, layout_, mv);
     engine_ = &controller_->engine();
   }
 
-  /// One tick: dt [s], normalized gait velocity V~ (3), walk.
-  py::dict step(double dt, const std::vector<double>& velocity, bool walk) {
+  /// GaitEngine.step: dt [s], normalized gait velocity V~ (3), walk; no feedback.
+  py::dict engineStep(double dt, const std::vector<double>& velocity, bool walk) {
     omni_gait::controller::ControllerInput in;
     in.command = vector3(velocity, "velocity");
     in.si = false;               // V~ as given
     in.walk = walk;              // walk alone decides
     in.walk_on_command = false;
     in.feedback = false;         // open loop
-    const omni_gait::controller::ControllerOutput& tick = controller_->step(dt, in);
-    const omni_gait::GaitOutput& out = tick.gait;
-    py::dict d;
-    d["tau"] = out.tau;
-    d["V"] = vec(out.V.data(), 3);
-    d["blend"] = out.blend;
-    d["state"] = stateName(out.state);
-    d["support"] = supportName(out.support);
-    py::array_t<double> legs({2, omni_gait::LegJoints::kSize}), arms({2, omni_gait::ArmJoints::kSize}),
-        leg_params({2, 6});
-    for (int s = 0; s < 2; ++s) {
-      for (int j = 0; j < omni_gait::LegJoints::kSize; ++j) legs.mutable_at(s, j) = out.legs[s][j];
-      for (int j = 0; j < omni_gait::ArmJoints::kSize; ++j) arms.mutable_at(s, j) = out.arms[s][j];
-      const omni_gait::LegParams& p = out.leg_params[s];
-      const double lp[6] = {p.eta, p.leg_roll, p.leg_pitch, p.leg_yaw, p.foot_roll, p.foot_pitch};
-      for (int j = 0; j < 6; ++j) leg_params.mutable_at(s, j) = lp[j];
+    return outputDict(controller_->step(dt, in));
+  }
+
+  /// GaitController.step: gait_node's tick (see the binding's doc string).
+  py::dict controllerStep(double dt, const std::vector<double>& command, bool walk, const py::object& imu, bool si,
+                          bool walk_on_command, bool feedback) {
+    omni_gait::controller::ControllerInput in;
+    in.command = vector3(command, "command");
+    in.si = si;
+    in.walk = walk;
+    in.walk_on_command = walk_on_command;
+    in.feedback = feedback;
+    omni_gait::ImuSample sample;
+    if (!imu.is_none()) {
+      const auto m = imu.cast<std::map<std::string, std::vector<double>>>();
+      for (const auto& kv : m)
+        if (kv.first != "orientation" && kv.first != "angular_velocity") fail("imu: unknown key '" + kv.first + "'");
+      const auto q = m.find("orientation");
+      if (q == m.end() || q->second.size() != 4) fail("imu: orientation (x, y, z, w) is required");
+      sample.orientation = Eigen::Quaterniond(q->second[3], q->second[0], q->second[1], q->second[2]);
+      const auto w = m.find("angular_velocity");
+      sample.has_rate = w != m.end();
+      if (sample.has_rate) sample.angular_velocity = vector3(w->second, "imu angular_velocity");
+      in.imu = &sample;
     }
-    d["legs"] = legs;
-    d["arms"] = arms;
-    d["leg_params"] = leg_params;
-    d["rejected_inputs"] = out.rejected_inputs;
-    if (!layout_.slots.empty()) d["targets"] = vec(tick.targets);
+    const omni_gait::controller::ControllerOutput& tick = controller_->step(dt, in);
+    py::dict d = outputDict(tick);
+    d["command"] = vec(tick.input.velocity.data(), 3);
+    d["walk"] = tick.input.walk;
+    d["correction"] = correctionDict(tick.input.feedback);
+    const omni_gait::FeedbackState& fs = tick.feedback;
+    py::dict f;
+    f["status"] = feedbackStatusName(fs.status);
+    f["gate"] = fs.gate;
+    f["fade"] = fs.fade;
+    f["readiness"] = fs.readiness;
+    f["fused_pitch"] = fs.fused.pitch;
+    f["fused_roll"] = fs.fused.roll;
+    f["rate"] = vec(fs.rate.data(), 2);
+    f["reference"] = vec(fs.reference.data(), 4);
+    f["confidence"] = fs.confidence;
+    f["deviation"] = vec(fs.deviation.data(), 2);
+    f["learning"] = fs.learning;
+    f["dropouts"] = fs.dropouts;
+    f["rejected_samples"] = fs.rejected_samples;
+    f["correction"] = correctionDict(fs.correction);
+    d["feedback"] = f;
+    py::dict o;
+    o["x"] = tick.x;
+    o["y"] = tick.y;
+    o["yaw"] = tick.yaw;
+    o["velocity"] = vec(tick.velocity.data(), 3);
+    d["odometry"] = o;
     return d;
   }
 
@@ -191,14 +253,55 @@ class PyGaitEngine {
   const std::vector<std::string>& jointNames() const { return layout_.names; }
   void reset() { engine_->reset(); }
   double timeScale() const { return engine_->timeScale(); }
+  void resetOdometry() { controller_->resetOdometry(); }
+  std::vector<double> maxVelocityList() const { return list3(controller_->maxVelocity()); }
+  void setMaxVelocity(const std::vector<double>& v) { controller_->setMaxVelocity(maxVelocity(v)); }
 
  private:
+  /// The engine's output of a tick as GaitEngine.step gives it (the targets with a URDF).
+  py::dict outputDict(const omni_gait::controller::ControllerOutput& tick) const {
+    const omni_gait::GaitOutput& out = tick.gait;
+    py::dict d;
+    d["tau"] = out.tau;
+    d["V"] = vec(out.V.data(), 3);
+    d["blend"] = out.blend;
+    d["state"] = stateName(out.state);
+    d["support"] = supportName(out.support);
+    py::array_t<double> legs({2, omni_gait::LegJoints::kSize}), arms({2, omni_gait::ArmJoints::kSize}),
+        leg_params({2, 6});
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < omni_gait::LegJoints::kSize; ++j) legs.mutable_at(s, j) = out.legs[s][j];
+      for (int j = 0; j < omni_gait::ArmJoints::kSize; ++j) arms.mutable_at(s, j) = out.arms[s][j];
+      const omni_gait::LegParams& p = out.leg_params[s];
+      const double lp[6] = {p.eta, p.leg_roll, p.leg_pitch, p.leg_yaw, p.foot_roll, p.foot_pitch};
+      for (int j = 0; j < 6; ++j) leg_params.mutable_at(s, j) = lp[j];
+    }
+    d["legs"] = legs;
+    d["arms"] = arms;
+    d["leg_params"] = leg_params;
+    d["rejected_inputs"] = out.rejected_inputs;
+    if (!layout_.slots.empty()) d["targets"] = vec(tick.targets);
+    return d;
+  }
+
   omni_gait::GaitConfig gait_;
   omni_gait::ArmConfig arms_;
   omni_gait::robot::RobotModel model_;
   omni_gait::robot::TargetLayout layout_;
   std::unique_ptr<omni_gait::controller::GaitController> controller_;
   omni_gait::GaitEngine* engine_ = nullptr;  // the controller's
+};
+
+/// The engine's face: V~ in, no feedback (GaitEngine).
+struct PyGaitEngine : PyController {
+  PyGaitEngine(const std::string& config, const std::string& urdf, const std::string& robot,
+               const std::map<std::string, double>& params, bool pure)
+      : PyController(config, urdf, robot, params, pure, "", "", {}) {}
+};
+
+/// gait_node's tick (GaitController).
+struct PyGaitController : PyController {
+  using PyController::PyController;
 };
 
 /// The simulator core with its configuration files.
@@ -279,6 +382,9 @@ class PySimulator {
     const Eigen::Quaterniond qi(s.imu_orientation);
     const double imu_xyzw[4] = {qi.x(), qi.y(), qi.z(), qi.w()};
     d["imu_orientation"] = vec(imu_xyzw, 4);  // relative to gravity (sim_node's imu)
+    // The angular velocity in the base_link frame (sim_node's imu, walk_probe's --feedback sample).
+    const Eigen::Vector3d w_body = s.base.linear().transpose() * s.base_angular_velocity;
+    d["imu_angular_velocity"] = vec(w_body.data(), 3);
     d["imu_linear_acceleration"] = vec(s.imu_linear_acceleration.data(), 3);
     d["fallen"] = s.fallen;
     d["fall_reason"] = std::string(s.fall_reason);
@@ -349,7 +455,7 @@ GaitEngine(config=None, urdf=None, robot=None, params={}, pure=False)
                     bool>(),
            py::arg("config") = "", py::arg("urdf") = "", py::arg("robot") = "",
            py::arg("params") = std::map<std::string, double>{}, py::arg("pure") = false)
-      .def("step", &PyGaitEngine::step, py::arg("dt"), py::arg("velocity"), py::arg("walk") = true,
+      .def("step", &PyGaitEngine::engineStep, py::arg("dt"), py::arg("velocity"), py::arg("walk") = true,
            "One tick of dt [s] at normalized gait velocity V~ (vx, vy, vphi): dict with tau [rad], V, blend, "
            "state, support, legs (2x6: hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll) and arms "
            "(2x3) [rad] (row 0 right), leg_params (2x6: eta, leg_roll, leg_pitch, leg_yaw, foot_roll, "
@@ -361,6 +467,42 @@ GaitEngine(config=None, urdf=None, robot=None, params={}, pure=False)
       .def_property_readonly("time_scale", &PyGaitEngine::timeScale,
                              "How much slower than configured the pattern is played (joint speed limits) [1]")
       .def("reset", &PyGaitEngine::reset, "Back to halted");
+
+  py::class_<PyGaitController>(m, "GaitController", R"doc(
+gait_node's control tick without ROS (src/controller/gait_controller.h, the C++ of gait_node and
+walk_probe): the command mapping (cmd_vel / max_velocity -> V~), the balance feedback on an optional
+IMU sample, the engine, the robot layer's targets, the open-loop odometry.
+
+GaitController(config=None, urdf=None, robot=None, params={}, pure=False, feedback=None,
+               reference=None, max_velocity=None)
+  config, urdf, robot, params, pure: as GaitEngine; feedback: a feedback YAML (config/feedback*.yaml,
+  its `feedback:` map; None: off); reference: a saved feedback reference (walk_probe
+  --save-reference); max_velocity: (x, y, phi) [m/s, m/s, rad/s], the speeds of V~ = 1 (None: the
+  robot description's, else the default; gait_node takes ~max_velocity).)doc")
+      .def(py::init<const std::string&, const std::string&, const std::string&, const std::map<std::string, double>&,
+                    bool, const std::string&, const std::string&, const std::vector<double>&>(),
+           py::arg("config") = "", py::arg("urdf") = "", py::arg("robot") = "",
+           py::arg("params") = std::map<std::string, double>{}, py::arg("pure") = false, py::arg("feedback") = "",
+           py::arg("reference") = "", py::arg("max_velocity") = std::vector<double>{})
+      .def("step", &PyGaitController::controllerStep, py::arg("dt"), py::arg("command"), py::arg("walk") = false,
+           py::arg("imu") = py::none(), py::arg("si") = true, py::arg("walk_on_command") = true,
+           py::arg("feedback") = true,
+           "One tick of dt [s]: command (cmd_vel's linear.x, linear.y, angular.z [m/s, m/s, rad/s]; with si=False "
+           "V~ itself); walk: walk at a zero command too (~walk_in_place); walk_on_command: a non-zero command "
+           "walks (False: walk alone decides); imu: the sample of this tick, {'orientation': (x, y, z, w) "
+           "relative to gravity, 'angular_velocity': (3) body frame [rad/s], optional} or None; feedback: step "
+           "the balance feedback (False: no correction, the feedback left as it is). Returns GaitEngine.step's "
+           "dict and command (V~ given to the engine), walk (its walk flag), correction (the feedback's, by name, "
+           "and active), feedback (status, gate, fade, readiness, fused_pitch, fused_roll, rate, reference, "
+           "confidence, deviation, learning, dropouts, rejected_samples, correction), odometry (x, y [m], yaw "
+           "[rad], velocity [m/s, m/s, rad/s])")
+      .def("set_params", &PyGaitController::setParams, py::arg("params"),
+           "Validates {name: value} and slews it in (ValueError naming the parameter; nothing applied)")
+      .def_property_readonly("config", &PyGaitController::config, "The parameters in force {name: value}")
+      .def_property_readonly("joint_names", &PyGaitController::jointNames, "URDF joint names of step()'s targets")
+      .def_property("max_velocity", &PyGaitController::maxVelocityList, &PyGaitController::setMaxVelocity,
+                    "The speeds of V~ = 1 (x, y, phi) [m/s, m/s, rad/s]: the command mapping's and the odometry's")
+      .def("reset_odometry", &PyGaitController::resetOdometry, "The odometry back to the origin");
 
   py::class_<PySimulator>(m, "Simulator", R"doc(
 The ODE simulator with compliant servos (the core of sim_node, no ROS).
@@ -378,7 +520,7 @@ Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
            "(at least one step), returns the state: time, position, velocity, effort (per joint), "
            "base_position [m], base_orientation (x, y, z, w), base_linear_velocity, base_angular_velocity "
            "(world), imu_orientation (x, y, z, w; relative to gravity: a tilted floor's tilt included), "
-           "imu_linear_acceleration (base_link frame), fallen, fall_reason, contacts")
+           "imu_angular_velocity, imu_linear_acceleration (base_link frame), fallen, fall_reason, contacts")
       .def("state", &PySimulator::state, "The state after the last step (see step)")
       .def("push", &PySimulator::push, py::arg("link"), py::arg("impulse"), py::arg("duration") = 0.0,
            "Applies impulse [N s] (world) at link's centre of mass over duration [s]")

@@ -8,6 +8,7 @@ one line; the README's notebook example runs as printed.
 """
 import csv
 import io
+import math
 import os
 import re
 import signal
@@ -145,6 +146,98 @@ class Command(unittest.TestCase):
                 expect.append(','.join('%.17g' % x for x in v))
         self.assertTrue(segs)
         self.assertEqual([sg.rsplit(',', 1)[0] for sg in segs], expect)
+
+
+class Controller(unittest.TestCase):
+    """GaitController: gait_node's tick (the C++ class gait_node and walk_probe call)."""
+    MV = (0.3, 0.1, 0.8)
+    CAPTURE = os.path.join(PKG, 'config', 'feedback_capture.yaml')
+
+    def test_si_commands_are_the_engine_at_the_mapped_velocity_and_odometry(self):
+        ctl = omni_gait.GaitController(CONFIG, urdf=URDF, max_velocity=self.MV)
+        eng = omni_gait.GaitEngine(CONFIG, urdf=URDF)
+        self.assertEqual(ctl.joint_names, eng.joint_names)
+        self.assertEqual(list(ctl.max_velocity), list(self.MV))
+        x = y = yaw = 0.0
+        commands = [(0.0, 0.0, 0.0)] * 50 + [(0.2, 0.0, 0.3)] * 300 + [(-0.1, 0.05, -0.5)] * 300 + [(0.0, 0.0, 0.0)] * 200
+        for k, cmd in enumerate(commands):
+            out = ctl.step(0.01, cmd)
+            v = omni_gait.normalize_command(cmd, self.MV)
+            ref = eng.step(0.01, v, walk=any(c != 0.0 for c in v))
+            self.assertEqual(list(out['command']), list(v), k)
+            self.assertEqual(out['walk'], any(c != 0.0 for c in v), k)
+            self.assertEqual(out['tau'], ref['tau'], k)
+            self.assertEqual(list(out['V']), list(ref['V']), k)
+            self.assertEqual(list(out['targets']), list(ref['targets']), k)
+            self.assertEqual(out['legs'].tolist(), ref['legs'].tolist(), k)
+            self.assertEqual(out['feedback']['status'], 'disabled')
+            self.assertFalse(out['correction']['active'])
+            vel = [a * b for a, b in zip(ref['V'], self.MV)]   # the odometry's twist: V times max_velocity
+            self.assertEqual(list(out['odometry']['velocity']), vel, k)
+            mid = yaw + 0.5 * vel[2] * 0.01                     # the midpoint rule (node/odometry.h)
+            x += (math.cos(mid) * vel[0] - math.sin(mid) * vel[1]) * 0.01
+            y += (math.sin(mid) * vel[0] + math.cos(mid) * vel[1]) * 0.01
+            yaw = math.atan2(math.sin(yaw + vel[2] * 0.01), math.cos(yaw + vel[2] * 0.01))
+            self.assertAlmostEqual(out['odometry']['x'], x, places=12)
+            self.assertAlmostEqual(out['odometry']['y'], y, places=12)
+            self.assertAlmostEqual(out['odometry']['yaw'], yaw, places=12)
+        self.assertGreater(out['odometry']['x'], 0.1)
+        ctl.reset_odometry()
+        self.assertEqual(ctl.step(0.01, (0.0, 0.0, 0.0))['odometry']['x'], 0.0)   # halted: V = 0
+
+    def test_closed_loop_walk_is_walk_probe_feedback_bit_for_bit(self):
+        """walk_probe --feedback (the capture set) forward at V~ 1 for 3 s: every trace row, from the
+        binding's loop in walk_probe's order (one halted tick for the start pose, then per tick: the
+        simulator's IMU sample, the controller's tick, the targets, the physics)."""
+        trace = '/tmp/omni_gait_test_python_binding_feedback.csv'
+        subprocess.run([tool('walk_probe'), '--config', CONFIG, '--feedback', self.CAPTURE, '--segment', '1,0,0,3',
+                        '--trace', trace], check=True, capture_output=True)
+        with open(trace) as f:
+            rows = list(csv.DictReader(f))
+        ctl = omni_gait.GaitController(CONFIG, urdf=URDF, feedback=self.CAPTURE)
+        out = ctl.step(0.01, [0.0, 0.0, 0.0], si=False, walk_on_command=False, feedback=False)
+        sim = omni_gait.Simulator(URDF, SIM, SERVO, start=dict(zip(ctl.joint_names, out['targets'])))
+        st = sim.state()
+        gates = 0
+        for row in rows:
+            imu = {'orientation': st['imu_orientation'], 'angular_velocity': st['imu_angular_velocity']}
+            out = ctl.step(0.01, [1.0, 0.0, 0.0], walk=True, imu=imu, si=False, walk_on_command=False)
+            st = sim.step(dict(zip(ctl.joint_names, out['targets'])), duration=0.01)
+            self.assertEqual('%.3f' % st['time'], row['t'])
+            p = st['base_position']
+            for k, c in enumerate('xyz'):
+                self.assertEqual('%.5f' % p[k], row[c], (row['t'], c))
+            self.assertEqual('%.5f' % out['tau'], row['tau'], row['t'])
+            self.assertEqual('%.5f' % out['legs'][0][3], row['r_knee_cmd'], row['t'])
+            fb = out['feedback']
+            self.assertEqual('%.4f' % fb['gate'], row['fb_gate'], row['t'])
+            self.assertEqual('%.5f' % fb['reference'][0], row['ref_pitch'], row['t'])
+            for name in ('leg_pitch', 'foot_pitch', 'step_sagittal', 'leg_roll', 'arm_pitch', 'place_pitch_right'):
+                self.assertEqual('%.5f' % fb['correction'][name], row['fb_' + name], (row['t'], name))
+            gates += fb['gate'] > 0.0
+        self.assertEqual(len(rows), 300)
+        self.assertFalse(st['fallen'])
+        self.assertGreater(gates, 20)   # the feedback acted
+
+    def test_feedback_switch_and_bad_input(self):
+        ctl = omni_gait.GaitController(CONFIG, feedback=self.CAPTURE)
+        tilt = {'orientation': (0.0, math.sin(0.025), 0.0, math.cos(0.025))}   # 0.05 rad pitch, no rate
+        out = ctl.step(0.01, (0.0, 0.0, 0.0), imu=tilt, feedback=False)
+        self.assertEqual(out['feedback']['status'], 'disabled')                # not stepped
+        out = ctl.step(0.01, (0.0, 0.0, 0.0), imu=tilt)
+        self.assertEqual(out['feedback']['status'], 'ok')
+        self.assertAlmostEqual(out['feedback']['fused_pitch'], 0.05, places=9)
+        for _ in range(100):
+            out = ctl.step(0.01, (0.0, 0.0, 0.0))
+        self.assertEqual(out['feedback']['status'], 'no signal')
+        with self.assertRaisesRegex(ValueError, 'orientation'):
+            ctl.step(0.01, (0.0, 0.0, 0.0), imu={'angular_velocity': (0.0, 0.0, 0.0)})
+        with self.assertRaisesRegex(ValueError, "unknown key 'rate'"):
+            ctl.step(0.01, (0.0, 0.0, 0.0), imu={'orientation': (0, 0, 0, 1), 'rate': (0, 0, 0)})
+        with self.assertRaisesRegex(ValueError, 'reference= needs feedback='):
+            omni_gait.GaitController(CONFIG, reference=self.CAPTURE)
+        with self.assertRaisesRegex(ValueError, 'max_velocity must be positive'):
+            omni_gait.GaitController(CONFIG, max_velocity=(0.3, -0.1, 0.8))
 
 
 class Walk(unittest.TestCase):
