@@ -178,31 +178,7 @@ bool GaitNode::init(std::string* error) {
     ROS_INFO("gait_node: balance feedback reference loaded from %s", reference.c_str());
   }
 
-  // Write the defaults of absent gait parameters back, so that rosparam get shows every value;
-  // say which (a parameter deleted while the node was down comes back as Table I's value).
-  if (ns.getType() != XmlRpc::XmlRpcValue::TypeStruct) ns = XmlRpc::XmlRpcValue();
-  std::string defaulted;
-  int n_defaulted = 0;
-  for (const ParamInfo& p : gaitParams())
-    if (ns.getType() != XmlRpc::XmlRpcValue::TypeStruct || !ns.hasMember(p.name)) {
-      pnh_.setParam(p.name, params_.gait.*(p.member));
-      char buf[48];
-      std::snprintf(buf, sizeof buf, "%s%s %.6g", n_defaulted ? ", " : "", p.name, params_.gait.*(p.member));
-      defaulted += buf;
-      ++n_defaulted;
-    }
-  if (n_defaulted == static_cast<int>(gaitParams().size()))
-    ROS_INFO("gait_node: no gait parameters under %s: Table I's values (published there)", pnh_.getNamespace().c_str());
-  else if (n_defaulted > 0)
-    ROS_INFO("gait_node: not set under %s, the defaults are used (and published): %s", pnh_.getNamespace().c_str(),
-             defaulted.c_str());
-  // The other published parameters too: the node's live ones and ~rate (node_param_table.h), the
-  // balance feedback's (off and all gains 0 unless set).
-  for (const std::string& name : missingParams(ns))
-    if (!findGaitParam(name)) {
-      if (publishedParamIsBool(name)) pnh_.setParam(name, publishedParamValue(params_, name) != 0.0);
-      else pnh_.setParam(name, publishedParamValue(params_, name));
-    }
+  publishDefaults(ns);
 
   js_index_.clear();
   for (std::size_t i = 0; i < layout_.slots.size(); ++i) js_index_[layout_.names[i]] = i;
@@ -276,6 +252,34 @@ bool GaitNode::init(std::string* error) {
            tick_on_clock_ ? "simulated time (/clock), ticking in its thread (~tick_on_clock)"
                           : sim_time_ ? "simulated time (/clock)" : "wall time");
   return true;
+}
+
+void GaitNode::publishDefaults(XmlRpc::XmlRpcValue ns) {
+  // Write the defaults of absent gait parameters back, so that rosparam get shows every value;
+  // say which (a parameter deleted while the node was down comes back as Table I's value).
+  if (ns.getType() != XmlRpc::XmlRpcValue::TypeStruct) ns = XmlRpc::XmlRpcValue();
+  std::string defaulted;
+  int n_defaulted = 0;
+  for (const ParamInfo& p : gaitParams())
+    if (ns.getType() != XmlRpc::XmlRpcValue::TypeStruct || !ns.hasMember(p.name)) {
+      pnh_.setParam(p.name, params_.gait.*(p.member));
+      char buf[48];
+      std::snprintf(buf, sizeof buf, "%s%s %.6g", n_defaulted ? ", " : "", p.name, params_.gait.*(p.member));
+      defaulted += buf;
+      ++n_defaulted;
+    }
+  if (n_defaulted == static_cast<int>(gaitParams().size()))
+    ROS_INFO("gait_node: no gait parameters under %s: Table I's values (published there)", pnh_.getNamespace().c_str());
+  else if (n_defaulted > 0)
+    ROS_INFO("gait_node: not set under %s, the defaults are used (and published): %s", pnh_.getNamespace().c_str(),
+             defaulted.c_str());
+  // The other published parameters too: the node's live ones and ~rate (node_param_table.h), the
+  // balance feedback's (off and all gains 0 unless set).
+  for (const std::string& name : missingParams(ns))
+    if (!findGaitParam(name)) {
+      if (publishedParamIsBool(name)) pnh_.setParam(name, publishedParamValue(params_, name) != 0.0);
+      else pnh_.setParam(name, publishedParamValue(params_, name));
+    }
 }
 
 void GaitNode::run() {

@@ -126,6 +126,9 @@ class GaitNode {
     nav_msgs::Odometry odom;         ///< ~odom
   };
 
+  /// init(): writes the defaults of the published parameters absent from the private namespace
+  /// `ns` back to it and says which gait parameters were absent.
+  void publishDefaults(XmlRpc::XmlRpcValue ns);
   void controlLoop();
   /// ~tick_on_clock: controlLoop()'s schedule, one /clock message at a time (from clockCallback,
   /// in the thread that delivers /clock): the start, then tick() when the clock reached the next

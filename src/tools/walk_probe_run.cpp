@@ -148,6 +148,15 @@ std::string jsonString(const std::string& s) {
   return o + "\"";
 }
 
+/// The simulator's IMU (base_link, as sim_node publishes it): orientation relative to gravity,
+/// angular velocity in the body frame.
+omni_gait::ImuSample imuSample(const omni_gait_sim::SimState& now) {
+  omni_gait::ImuSample sample;
+  sample.orientation = Eigen::Quaterniond(now.imu_orientation);
+  sample.angular_velocity = now.base.linear().transpose() * now.base_angular_velocity;
+  return sample;
+}
+
 struct SegmentResult {
   Segment seg;
   double start = 0, duration = 0, vx = 0, vy = 0, wz = 0;
@@ -464,18 +473,11 @@ int runWalkProbe(const std::vector<std::string>& argv, const ProbeIo& io) {
       // --feedback-from: no feedback step before it (run_scenario's in-process backend: gait_node's
       // first tick is the first /clock after 0, this run's tick 0 has no counterpart there).
       in.feedback = closed_loop && t >= feedback_from - 1e-9;
-      in.imu = nullptr;
-      omni_gait::ImuSample sample;
-      if (in.feedback) {
-        // The simulator's IMU (base_link, as sim_node publishes it): orientation in the world,
-        // angular velocity in the body frame; none inside an --imu-dropout window.
-        bool dropped = false;
-        for (const auto& w : imu_dropouts) dropped = dropped || (t >= w.first - 1e-9 && t < w.second - 1e-9);
-        const omni_gait_sim::SimState& now = sim->state();
-        sample.orientation = Eigen::Quaterniond(now.imu_orientation);  // relative to gravity, as sim_node's imu
-        sample.angular_velocity = now.base.linear().transpose() * now.base_angular_velocity;
-        if (!dropped) in.imu = &sample;
-      }
+      // The simulator's IMU sample; none inside an --imu-dropout window.
+      bool dropped = false;
+      for (const auto& w : imu_dropouts) dropped = dropped || (t >= w.first - 1e-9 && t < w.second - 1e-9);
+      const omni_gait::ImuSample sample = imuSample(sim->state());
+      in.imu = in.feedback && !dropped ? &sample : nullptr;
       // The feedback (against the last output), the engine, the targets.
       const omni_gait::GaitInput& given = controller.step(tick, in).input;
       if (in.feedback) {
