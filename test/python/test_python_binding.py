@@ -133,7 +133,7 @@ class Command(unittest.TestCase):
         from omni_gait.robot import as_robot
         pkg = omni_gait.share()
         robot = as_robot(None, pkg)
-        s = scenario.load_scenario(os.path.join(pkg, 'test', 'scenarios', 'curve.yaml'), pkg, robot)
+        s = scenario.load_scenario(os.path.join(pkg, 'scenarios', 'curve.yaml'), pkg, robot)
         args = scenario.probe_arguments(s, CONFIG, SERVO, SIM, robot)
         segs = [args[i + 1] for i, a in enumerate(args) if a == '--segment' and not args[i + 1].startswith('stop')]
         mv = robot.max_velocity()   # the robot's, the gait config's on top (as gait_node)
