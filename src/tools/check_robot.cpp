@@ -254,259 +254,315 @@ double solveOffsets(const std::string& urdf, const rb::RobotModel& m, const std:
   return first;
 }
 
-}  // namespace
+// ------------------------------------------------------------------------------------------------
+// The command line and the run's state
 
-int main(int argc, char** argv) {
+/// The command line: the files and whether only the halt pose is printed.
+struct Options {
   std::string urdf_path, robot_path, gait_path;
   bool halt_only = false;
+};
+
+/// Reads the command line into `*o`; false when --help was asked for (the usage printed), usage()
+/// (status 2) on a bad option or without a URDF.
+bool parseOptions(int argc, char** argv, Options* o) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--gait") {
       if (i + 1 >= argc) usage("--gait needs a file");
-      gait_path = argv[++i];
+      o->gait_path = argv[++i];
     } else if (a == "--halt-pose") {
-      halt_only = true;
+      o->halt_only = true;
     } else if (a == "--help" || a == "-h") {
       std::printf("usage: check_robot URDF [ROBOT.yaml] [--gait GAIT.yaml] [--halt-pose]\n");
-      return 0;
+      return false;
     } else if (!a.empty() && a[0] == '-') {
       usage("unknown option '" + a + "'");
-    } else if (urdf_path.empty()) {
-      urdf_path = a;
-    } else if (robot_path.empty()) {
-      robot_path = a;
+    } else if (o->urdf_path.empty()) {
+      o->urdf_path = a;
+    } else if (o->robot_path.empty()) {
+      o->robot_path = a;
     } else {
       usage("too many arguments ('" + a + "')");
     }
   }
-  if (urdf_path.empty()) usage("no URDF given");
-  std::string urdf, err;
-  if (!omni_gait::readTextFile(urdf_path, "URDF", &urdf, &err)) usage(err);
+  if (o->urdf_path.empty()) usage("no URDF given");
+  return true;
+}
+
+/// One run of the check: its inputs, the problems found so far, and where the report goes.
+struct Check {
+  Options opt;
+  std::string urdf;  ///< the URDF's text
+  std::string err;   ///< the last error line of a file reader or the robot layer
   rb::RobotConfig rc;
-  if (!robot_path.empty() && !rb::loadRobotConfig(robot_path, &rc, &err)) usage(err);
   omni_gait::GaitConfig gait;
   omni_gait::ArmConfig arms;
-  if (!gait_path.empty() && !omni_gait::loadConfigYaml(gait_path, &gait, &arms, &err)) usage(err);
-  const double max_joint_speed = omni_gait::EngineOptions{}.max_joint_speed;
-
   std::vector<std::string> problems;
-  bool halt_printed = false;  // --halt-pose: the YAML is out (then the problems are only warnings)
-  // Everything but the YAML of --halt-pose goes to stdout only without it.
-  auto say = [&](const std::string& s) {
-    if (!halt_only) std::printf("%s\n", s.c_str());
-  };
-  auto finish = [&]() {
-    for (const std::string& p : problems) std::fprintf(halt_only ? stderr : stdout, "problem: %s\n", p.c_str());
-    if (!halt_only)
+  bool halt_printed = false;  ///< --halt-pose: the YAML is out (then the problems are only warnings)
+
+  /// A report line: on stdout, unless only the halt pose's YAML is printed.
+  void say(const std::string& s) const {
+    if (!opt.halt_only) std::printf("%s\n", s.c_str());
+  }
+  /// Prints the problems (and their count) and returns the exit status.
+  int finish() const {
+    for (const std::string& p : problems) std::fprintf(opt.halt_only ? stderr : stdout, "problem: %s\n", p.c_str());
+    if (!opt.halt_only)
       std::printf("%s\n", problems.empty() ? "no problems" : fmt("%zu problem(s)", problems.size()).c_str());
-    if (halt_only) return halt_printed ? 0 : 1;
+    if (opt.halt_only) return halt_printed ? 0 : 1;
     return problems.empty() ? 0 : 1;
-  };
-  auto urdfName = [&](const std::string& c) {
+  }
+  /// The URDF joint the description maps the gait joint `c` to (`c` itself when it maps none).
+  std::string urdfName(const std::string& c) const {
     auto it = rc.joint_names.find(c);
     return it == rc.joint_names.end() || it->second.empty() ? c : it->second;
-  };
-
-  // The tree at the zero pose the description gives (offsets by the names it maps).
-  std::map<std::string, double> q_desc;
-  for (const auto& kv : rc.joint_offsets) q_desc[urdfName(kv.first)] = kv.second;
-  const auto joints0 = rb::jointPoses(urdf, q_desc, &err);
-  if (joints0.empty() && !err.empty()) {
-    problems.push_back(urdf_path + " is " + err);
-    return finish();
   }
-  const std::map<std::string, std::string> limbs = findLimbs(joints0);
-  say(fmt("URDF %s%s%s", urdf_path.c_str(), robot_path.empty() ? " (no robot description: canonical names, no offsets)"
-                                                                  : ", robot description ",
-          robot_path.c_str()));
+};
 
-  // 1. The names.
-  rb::RobotModel model;
-  std::vector<std::string> notes;
-  if (!rb::parseRobot(urdf, rc, &model, &err, &notes)) {
-    std::map<std::string, std::string> add;
-    std::string missing;
-    bool unknown = true;
-    for (int s = 0; s < 2; ++s) {
-      for (int j = 0; j < LegJoints::kSize + ArmJoints::kSize; ++j) {
-        const bool leg = j < LegJoints::kSize;
-        const std::string c = leg ? rb::canonicalLegJoint(s, j) : rb::canonicalArmJoint(s, j - LegJoints::kSize);
-        const std::string n = urdfName(c);
-        if (!leg && !joints0.count(n) && !rc.joint_names.count(c)) {  // an optional arm: suggested with the legs
-          auto it = limbs.find(c);
-          if (it != limbs.end()) add[c] = it->second;
-          continue;
-        }
-        if (joints0.count(n)) continue;
-        missing += (missing.empty() ? "" : ", ") + (n == c ? "'" + c + "'" : "'" + n + "' (" + c + ")");
-        auto it = limbs.find(c);
-        if (it != limbs.end()) add[c] = it->second;
-        else unknown = false;
-      }
-    }
-    if (missing.empty()) {
-      problems.push_back(err);  // not a name: the robot layer's own line (a joint's type, axis, chain)
-    } else if (unknown && !add.empty()) {
-      problems.push_back("the URDF has no joint " + missing + ": write in robot.yaml  joint_names: " + yamlMap(add));
-    } else {
-      problems.push_back("the URDF has no joint " + missing +
-                         ": map each in robot.yaml  joint_names: {<gait joint>: <URDF joint>} (no chain of six "
-                         "joints turning about z, x, y, y, y, x from the trunk was found on that side to suggest one)");
-    }
-    return finish();
-  }
-  {
-    // Mapped joints that are not the ones the chains give: a wrong name map (nothing further is
-    // checked: every later figure would be of the wrong joints). Arms the chains give but the
-    // description does not map at all: a note.
-    std::map<std::string, std::string> fix, arms_to_add;
-    std::string wrong;
-    for (const auto& kv : limbs) {
-      const std::string n = urdfName(kv.first);
-      if (n == kv.second) continue;
-      if (!joints0.count(n)) {
-        arms_to_add[kv.first] = kv.second;  // an arm joint the description leaves out (legs: parsed)
+/// Reads the files of `o` into `*c`; usage() (status 2) on one that cannot be read.
+void loadInputs(const Options& o, Check* c) {
+  c->opt = o;
+  if (!omni_gait::readTextFile(o.urdf_path, "URDF", &c->urdf, &c->err)) usage(c->err);
+  if (!o.robot_path.empty() && !rb::loadRobotConfig(o.robot_path, &c->rc, &c->err)) usage(c->err);
+  if (!o.gait_path.empty() && !omni_gait::loadConfigYaml(o.gait_path, &c->gait, &c->arms, &c->err)) usage(c->err);
+}
+
+using JointPoses = std::map<std::string, rb::JointPose>;
+using NameMap = std::map<std::string, std::string>;
+
+// ------------------------------------------------------------------------------------------------
+// 1. The names
+
+/// The problem line when the robot layer refuses the description (`c.err`): the joints the URDF
+/// lacks with the joint_names that map them (from the chains `limbs`), or the layer's own line.
+std::string namesProblem(const Check& c, const JointPoses& joints0, const NameMap& limbs) {
+  NameMap add;
+  std::string missing;
+  bool unknown = true;
+  for (int s = 0; s < 2; ++s) {
+    for (int j = 0; j < LegJoints::kSize + ArmJoints::kSize; ++j) {
+      const bool leg = j < LegJoints::kSize;
+      const std::string cn = leg ? rb::canonicalLegJoint(s, j) : rb::canonicalArmJoint(s, j - LegJoints::kSize);
+      const std::string n = c.urdfName(cn);
+      if (!leg && !joints0.count(n) && !c.rc.joint_names.count(cn)) {  // an optional arm: suggested with the legs
+        auto it = limbs.find(cn);
+        if (it != limbs.end()) add[cn] = it->second;
         continue;
       }
-      fix[kv.first] = kv.second;
-      wrong += fmt("%s%s is '%s' (turns about %c)", wrong.empty() ? "" : ", ", kv.first.c_str(), n.c_str(),
-                   axisClass(joints0.at(n).axis));
+      if (joints0.count(n)) continue;
+      missing += (missing.empty() ? "" : ", ") + (n == cn ? "'" + cn + "'" : "'" + n + "' (" + cn + ")");
+      auto it = limbs.find(cn);
+      if (it != limbs.end()) add[cn] = it->second;
+      else unknown = false;
     }
-    if (!fix.empty()) {
-      problems.push_back("joint_names do not match the URDF's chains (" + wrong + "): write in robot.yaml  joint_names: " +
-                         yamlMap(fix));
-      return finish();
-    }
-    if (!arms_to_add.empty() && !model.has_arms)
-      say("note: the URDF has arms that the description does not map; joint_names: " + yamlMap(arms_to_add) +
-          " would let the gait move them");
   }
+  if (missing.empty()) return c.err;  // not a name: the robot layer's own line (a joint's type, axis, chain)
+  if (unknown && !add.empty())
+    return "the URDF has no joint " + missing + ": write in robot.yaml  joint_names: " + yamlMap(add);
+  return "the URDF has no joint " + missing +
+         ": map each in robot.yaml  joint_names: {<gait joint>: <URDF joint>} (no chain of six "
+         "joints turning about z, x, y, y, y, x from the trunk was found on that side to suggest one)";
+}
 
-  // 2. What the layer found.
-  say(fmt("robot '%s': %s; max_velocity x %.3g m/s, y %.3g m/s, phi %.3g rad/s%s", model.name.c_str(),
-          model.has_arms ? "legs and arms" : "legs, no arms", model.max_velocity.x(), model.max_velocity.y(),
-          model.max_velocity.z(), rc.has_max_velocity ? "" : " (the default)"));
-  say(fmt("thigh %.4f m, shank %.4f m in the hip-pitch plane (right %.4f / %.4f, left %.4f / %.4f)", model.geometry.thigh,
-          model.geometry.shank, model.side_geometry[0].thigh, model.side_geometry[0].shank, model.side_geometry[1].thigh,
-          model.side_geometry[1].shank));
-  say(fmt("%-21s %-24s %4s %10s  %-18s %s", "gait joint", "URDF joint", "sign", "offset", "limits (gait) [rad]",
-          "velocity [rad/s]"));
-  auto row = [&](const std::string& c, const rb::UrdfJoint& j, const omni_gait::JointLimit& l) {
-    if (!j.present) {
-      say(fmt("%-21s %-24s   (absent)", c.c_str(), j.name.c_str()));
-      return;
+/// Mapped joints that are not the ones the chains `limbs` give: false with the problem (a wrong
+/// name map: every later figure would be of the wrong joints). Arms the chains give but the
+/// description does not map at all: a note.
+bool checkNameMap(Check* c, const JointPoses& joints0, const NameMap& limbs, const rb::RobotModel& model) {
+  NameMap fix, arms_to_add;
+  std::string wrong;
+  for (const auto& kv : limbs) {
+    const std::string n = c->urdfName(kv.first);
+    if (n == kv.second) continue;
+    if (!joints0.count(n)) {
+      arms_to_add[kv.first] = kv.second;  // an arm joint the description leaves out (legs: parsed)
+      continue;
     }
-    const std::string lim = l.lower > -1e9 ? fmt("[%+.3f, %+.3f]", l.lower, l.upper) : std::string("none");
-    say(fmt("%-21s %-24s %+4.0f %+10.6f  %-18s %s", c.c_str(), j.name.c_str(), j.sign, j.offset, lim.c_str(),
-            std::isfinite(l.velocity) && l.velocity < 1e9 ? fmt("%.3g", l.velocity).c_str() : "none"));
-  };
-  for (int s = 0; s < 2; ++s)
-    for (int j = 0; j < LegJoints::kSize; ++j) row(rb::canonicalLegJoint(s, j), model.legs[s][j], model.limits.legs[s][j]);
-  for (int s = 0; s < 2; ++s)
-    for (int j = 0; j < ArmJoints::kSize; ++j) row(rb::canonicalArmJoint(s, j), model.arms[s][j], model.limits.arms[s][j]);
-  for (const std::string& n : notes)
-    if (n.find("differ in length") == std::string::npos) say("note: " + n);
+    fix[kv.first] = kv.second;
+    wrong += fmt("%s%s is '%s' (turns about %c)", wrong.empty() ? "" : ", ", kv.first.c_str(), n.c_str(),
+                 axisClass(joints0.at(n).axis));
+  }
+  if (!fix.empty()) {
+    c->problems.push_back("joint_names do not match the URDF's chains (" + wrong + "): write in robot.yaml  joint_names: " +
+                          yamlMap(fix));
+    return false;
+  }
+  if (!arms_to_add.empty() && !model.has_arms)
+    c->say("note: the URDF has arms that the description does not map; joint_names: " + yamlMap(arms_to_add) +
+           " would let the gait move them");
+  return true;
+}
 
-  // 3. The zero pose by forward kinematics, and the offsets it needs.
-  const std::vector<rb::CollisionShape> shapes = rb::collisionShapes(urdf, &err);
+// ------------------------------------------------------------------------------------------------
+// 2. What the robot layer found
+
+/// One row of the joint table: gait joint `cn`, its URDF joint `j` and its limits `l`.
+void sayJointRow(const Check& c, const std::string& cn, const rb::UrdfJoint& j, const omni_gait::JointLimit& l) {
+  if (!j.present) {
+    c.say(fmt("%-21s %-24s   (absent)", cn.c_str(), j.name.c_str()));
+    return;
+  }
+  const std::string lim = l.lower > -1e9 ? fmt("[%+.3f, %+.3f]", l.lower, l.upper) : std::string("none");
+  c.say(fmt("%-21s %-24s %+4.0f %+10.6f  %-18s %s", cn.c_str(), j.name.c_str(), j.sign, j.offset, lim.c_str(),
+            std::isfinite(l.velocity) && l.velocity < 1e9 ? fmt("%.3g", l.velocity).c_str() : "none"));
+}
+
+/// The robot, its speeds and leg lengths, the joint table, and the robot layer's notes.
+void reportModel(const Check& c, const rb::RobotModel& model, const std::vector<std::string>& notes) {
+  c.say(fmt("robot '%s': %s; max_velocity x %.3g m/s, y %.3g m/s, phi %.3g rad/s%s", model.name.c_str(),
+            model.has_arms ? "legs and arms" : "legs, no arms", model.max_velocity.x(), model.max_velocity.y(),
+            model.max_velocity.z(), c.rc.has_max_velocity ? "" : " (the default)"));
+  c.say(fmt("thigh %.4f m, shank %.4f m in the hip-pitch plane (right %.4f / %.4f, left %.4f / %.4f)",
+            model.geometry.thigh, model.geometry.shank, model.side_geometry[0].thigh, model.side_geometry[0].shank,
+            model.side_geometry[1].thigh, model.side_geometry[1].shank));
+  c.say(fmt("%-21s %-24s %4s %10s  %-18s %s", "gait joint", "URDF joint", "sign", "offset", "limits (gait) [rad]",
+            "velocity [rad/s]"));
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < LegJoints::kSize; ++j)
+      sayJointRow(c, rb::canonicalLegJoint(s, j), model.legs[s][j], model.limits.legs[s][j]);
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < ArmJoints::kSize; ++j)
+      sayJointRow(c, rb::canonicalArmJoint(s, j), model.arms[s][j], model.limits.arms[s][j]);
+  for (const std::string& n : notes)
+    if (n.find("differ in length") == std::string::npos) c.say("note: " + n);
+}
+
+// ------------------------------------------------------------------------------------------------
+// 3. The zero pose
+
+constexpr double kZeroTolerance = 0.01;  ///< a zero pose this far from straight is a problem [rad]
+
+/// The problem line of zero offsets `off_by` [rad] off: the turn of each leg joint and the
+/// joint_offsets to write (`q_fixed`: the solved ones, by URDF name).
+std::string offsetsProblem(const rb::RobotModel& model, std::map<std::string, double>* q_fixed, double off_by) {
+  std::string what, yaml;
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < LegJoints::kSize; ++j) {
+      const rb::UrdfJoint& uj = model.legs[s][j];
+      const double o = (*q_fixed)[uj.name];
+      if (std::fabs(o - uj.offset) > 1e-6)
+        what += fmt("%s%s %+.4f", what.empty() ? "" : ", ", rb::canonicalLegJoint(s, j).c_str(), o - uj.offset);
+      if (std::fabs(o) > 5e-7) yaml += fmt("%s%s: %.6f", yaml.empty() ? "" : ", ", rb::canonicalLegJoint(s, j).c_str(), o);
+    }
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < ArmJoints::kSize; ++j)
+      if (model.arms[s][j].present && model.arms[s][j].offset != 0.0)
+        yaml += fmt("%s%s: %.6f", yaml.empty() ? "" : ", ", rb::canonicalArmJoint(s, j).c_str(), model.arms[s][j].offset);
+  return fmt("the zero offsets leave the legs bent or the soles tilted (up to %.3f rad; turn %s): write in "
+             "robot.yaml  joint_offsets: {%s}",
+             off_by, what.c_str(), yaml.c_str());
+}
+
+/// The zero pose of each leg by forward kinematics, and the offsets problem when it is not
+/// straight; returns how far the current offsets are off [rad].
+double reportZeroPose(Check* c, const rb::RobotModel& model, const std::vector<rb::CollisionShape>& shapes) {
   std::map<std::string, double> q_zero = rb::zeroPose(model), q_fixed = q_zero;
   std::array<std::array<double, 6>, 2> e0{};
-  const double off_by = solveOffsets(urdf, model, shapes, &q_fixed, &e0);
+  const double off_by = solveOffsets(c->urdf, model, shapes, &q_fixed, &e0);
   for (int s = 0; s < 2; ++s)
-    say(fmt("zero pose, %s leg: hip yaw %+.4f, hip roll %+.4f, thigh pitch %+.4f, knee bend %+.4f, sole pitch %+.4f, "
-            "roll %+.4f rad (0: straight, sole flat)",
-            kSide[s], e0[s][0], e0[s][1], e0[s][2], e0[s][3], e0[s][4], e0[s][5]));
-  constexpr double kZeroTolerance = 0.01;  // [rad]
-  if (off_by > kZeroTolerance) {
-    std::string what, yaml;
-    for (int s = 0; s < 2; ++s)
-      for (int j = 0; j < LegJoints::kSize; ++j) {
-        const rb::UrdfJoint& uj = model.legs[s][j];
-        const double o = q_fixed[uj.name];
-        if (std::fabs(o - uj.offset) > 1e-6)
-          what += fmt("%s%s %+.4f", what.empty() ? "" : ", ", rb::canonicalLegJoint(s, j).c_str(), o - uj.offset);
-        if (std::fabs(o) > 5e-7) yaml += fmt("%s%s: %.6f", yaml.empty() ? "" : ", ", rb::canonicalLegJoint(s, j).c_str(), o);
-      }
-    for (int s = 0; s < 2; ++s)
-      for (int j = 0; j < ArmJoints::kSize; ++j)
-        if (model.arms[s][j].present && model.arms[s][j].offset != 0.0)
-          yaml += fmt("%s%s: %.6f", yaml.empty() ? "" : ", ", rb::canonicalArmJoint(s, j).c_str(), model.arms[s][j].offset);
-    problems.push_back(fmt("the zero offsets leave the legs bent or the soles tilted (up to %.3f rad; turn %s): write in "
-                           "robot.yaml  joint_offsets: {%s}",
-                           off_by, what.c_str(), yaml.c_str()));
-  }
+    c->say(fmt("zero pose, %s leg: hip yaw %+.4f, hip roll %+.4f, thigh pitch %+.4f, knee bend %+.4f, sole pitch "
+               "%+.4f, roll %+.4f rad (0: straight, sole flat)",
+               kSide[s], e0[s][0], e0[s][1], e0[s][2], e0[s][3], e0[s][4], e0[s][5]));
+  if (off_by > kZeroTolerance) c->problems.push_back(offsetsProblem(model, &q_fixed, off_by));
+  return off_by;
+}
 
-  // 4. The halt pose.
-  std::map<std::string, double> halt;
-  omni_gait::GaitOutput first{};
-  omni_gait::ValidConfig valid;
+// ------------------------------------------------------------------------------------------------
+// 4. The halt pose
+
+/// What the engine makes of the gait on the robot.
+struct EngineRun {
+  std::map<std::string, double> halt;  ///< the halt pose, URDF angles by URDF name [rad]
+  omni_gait::GaitOutput first{};       ///< the engine's first tick (the gait's foot angles)
+  omni_gait::ValidConfig valid;        ///< the gait validated against the robot (joint speeds, time scale)
+};
+
+/// Runs the engine on the robot; false with the problem when it refuses the gait.
+bool runEngine(Check* c, const rb::RobotModel& model, EngineRun* r) {
+  const double max_joint_speed = omni_gait::EngineOptions{}.max_joint_speed;
   try {
-    const omni_gait::EngineOptions opt = rb::engineOptions(model, arms, max_joint_speed);
-    halt = rb::haltPose(model, gait, arms, max_joint_speed);
-    omni_gait::GaitEngine engine(gait, opt);
-    first = engine.step(0.01, omni_gait::GaitInput{});
+    const omni_gait::EngineOptions opt = rb::engineOptions(model, c->arms, max_joint_speed);
+    r->halt = rb::haltPose(model, c->gait, c->arms, max_joint_speed);
+    omni_gait::GaitEngine engine(c->gait, opt);
+    r->first = engine.step(0.01, omni_gait::GaitInput{});
     omni_gait::ConfigError ce;
-    if (!omni_gait::ValidConfig::make(gait, opt, &valid, &ce)) throw std::invalid_argument(ce.message);
+    if (!omni_gait::ValidConfig::make(c->gait, opt, &r->valid, &ce)) throw std::invalid_argument(ce.message);
   } catch (const std::invalid_argument& e) {
-    problems.push_back(std::string("the engine refuses the gait on this robot: ") + e.what());
-    return finish();
+    c->problems.push_back(std::string("the engine refuses the gait on this robot: ") + e.what());
+    return false;
   }
-  if (halt_only) {
-    std::printf("# the halt pose of %s on %s: URDF angles [rad] by URDF joint name (check_robot --halt-pose)\n",
-                gait_path.empty() ? "Table I" : gait_path.c_str(), urdf_path.c_str());
-    std::printf("start_positions:\n");
-    for (const auto& kv : halt) std::printf("  %s: %.17g\n", kv.first.c_str(), kv.second);
-    std::printf("leg_joints: [");
-    for (int s = 0; s < 2; ++s)
-      for (int j = 0; j < LegJoints::kSize; ++j) std::printf("%s%s", s + j ? ", " : "", model.legs[s][j].name.c_str());
-    std::printf("]\n");
-    std::printf("max_velocity: {x: %.17g, y: %.17g, phi: %.17g}   # [m/s, m/s, rad/s] %s\n", model.max_velocity.x(),
-                model.max_velocity.y(), model.max_velocity.z(),
-                rc.has_max_velocity ? "the robot description's" : "the default (robot.yaml gives none)");
-    halt_printed = true;
-    return finish();
-  }
-  const auto halt_links = rb::linkPoses(urdf, halt, &err);
-  const auto halt_joints = rb::jointPoses(urdf, halt, &err);
-  say(fmt("halt pose of %s (sole centre from the hip pitch joint, trunk frame [m]; sole against the trunk [rad]):",
-          gait_path.empty() ? "Table I (no --gait)" : gait_path.c_str()));
+  return true;
+}
+
+/// --halt-pose: the halt pose `halt`, the leg joints and max_velocity as YAML on stdout.
+void printHaltPoseYaml(const Check& c, const rb::RobotModel& model, const std::map<std::string, double>& halt) {
+  std::printf("# the halt pose of %s on %s: URDF angles [rad] by URDF joint name (check_robot --halt-pose)\n",
+              c.opt.gait_path.empty() ? "Table I" : c.opt.gait_path.c_str(), c.opt.urdf_path.c_str());
+  std::printf("start_positions:\n");
+  for (const auto& kv : halt) std::printf("  %s: %.17g\n", kv.first.c_str(), kv.second);
+  std::printf("leg_joints: [");
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < LegJoints::kSize; ++j) std::printf("%s%s", s + j ? ", " : "", model.legs[s][j].name.c_str());
+  std::printf("]\n");
+  std::printf("max_velocity: {x: %.17g, y: %.17g, phi: %.17g}   # [m/s, m/s, rad/s] %s\n", model.max_velocity.x(),
+              model.max_velocity.y(), model.max_velocity.z(),
+              c.rc.has_max_velocity ? "the robot description's" : "the default (robot.yaml gives none)");
+}
+
+/// Each sole in the halt pose against the gait's foot angles; a problem for a tilted one when the
+/// zero pose (`off_by` [rad] off) is straight.
+void reportSoles(Check* c, const rb::RobotModel& model, const EngineRun& run, const std::vector<rb::CollisionShape>& shapes,
+                 const std::map<std::string, Eigen::Isometry3d>& halt_links, const JointPoses& halt_joints,
+                 double off_by) {
+  c->say(fmt("halt pose of %s (sole centre from the hip pitch joint, trunk frame [m]; sole against the trunk [rad]):",
+             c->opt.gait_path.empty() ? "Table I (no --gait)" : c->opt.gait_path.c_str()));
   for (int s = 0; s < 2; ++s) {
     const rb::UrdfJoint& hip = model.legs[s][2];
     const std::string foot = halt_joints.at(model.legs[s][5].name).child;
     const Sole sole = soleOf(foot, halt_links, shapes);
     const Eigen::Vector3d d = sole.centre - halt_joints.at(hip.name).origin;
-    const double want_roll = first.leg_params[s].foot_roll, want_pitch = first.leg_params[s].foot_pitch;
+    const double want_roll = run.first.leg_params[s].foot_roll, want_pitch = run.first.leg_params[s].foot_pitch;
     const double off = std::hypot(sole.roll - want_roll, sole.pitch - want_pitch);
-    say(fmt("  %-5s foot %-20s x %+.4f y %+.4f z %+.4f   roll %+.4f pitch %+.4f   gait's roll %+.4f pitch %+.4f   off %.4f%s",
-            kSide[s], foot.c_str(), d.x(), d.y(), d.z(), sole.roll, sole.pitch, want_roll, want_pitch, off,
-            sole.from_box ? "" : "   (no collision box: the foot link's frame)"));
+    c->say(fmt("  %-5s foot %-20s x %+.4f y %+.4f z %+.4f   roll %+.4f pitch %+.4f   gait's roll %+.4f pitch %+.4f   "
+               "off %.4f%s",
+               kSide[s], foot.c_str(), d.x(), d.y(), d.z(), sole.roll, sole.pitch, want_roll, want_pitch, off,
+               sole.from_box ? "" : "   (no collision box: the foot link's frame)"));
     constexpr double kTiltTolerance = 0.02;  // [rad]
     if (off > kTiltTolerance && off_by <= kZeroTolerance)
-      problems.push_back(fmt("the %s sole is %.3f rad off the gait's foot angles in the halt pose though the zero pose is "
-                             "straight: check the ankle joints' axes and joint_offsets/%s_ankle_pitch, %s_ankle_roll",
-                             kSide[s], off, kSide[s], kSide[s]));
+      c->problems.push_back(fmt("the %s sole is %.3f rad off the gait's foot angles in the halt pose though the zero "
+                                "pose is straight: check the ankle joints' axes and joint_offsets/%s_ankle_pitch, "
+                                "%s_ankle_roll",
+                                kSide[s], off, kSide[s], kSide[s]));
   }
-  {
-    std::string outside;
-    for (int s = 0; s < 2; ++s)
-      for (int j = 0; j < LegJoints::kSize + ArmJoints::kSize; ++j) {
-        const bool leg = j < LegJoints::kSize;
-        const rb::UrdfJoint& uj = leg ? model.legs[s][j] : model.arms[s][j - LegJoints::kSize];
-        const omni_gait::JointLimit& l = leg ? model.limits.legs[s][j] : model.limits.arms[s][j - LegJoints::kSize];
-        if (!uj.present || !(l.lower > -1e9)) continue;
-        const double g = uj.fromUrdf(halt.at(uj.name));
-        if (g < l.lower - 1e-9 || g > l.upper + 1e-9)
-          outside += fmt("%s%s %+.3f rad, limits [%+.3f, %+.3f]", outside.empty() ? "" : "; ", uj.name.c_str(),
-                         halt.at(uj.name), uj.toUrdf(l.lower), uj.toUrdf(l.upper));
-      }
-    if (!outside.empty())
-      problems.push_back("the halt pose is outside the URDF's joint limits (" + outside +
-                         "): check joint_offsets and the limits in the URDF");
-  }
+}
 
-  // 5. Joint speeds at full gait velocity against the URDF's limits.
-  say(fmt("leg joint speeds of steady walking at full gait velocity (%s) [rad/s]:",
-          gait_path.empty() ? "Table I; give --gait for your set" : gait_path.c_str()));
+/// A problem when a joint of the halt pose `halt` is outside its URDF limits.
+void checkHaltLimits(Check* c, const rb::RobotModel& model, const std::map<std::string, double>& halt) {
+  std::string outside;
+  for (int s = 0; s < 2; ++s)
+    for (int j = 0; j < LegJoints::kSize + ArmJoints::kSize; ++j) {
+      const bool leg = j < LegJoints::kSize;
+      const rb::UrdfJoint& uj = leg ? model.legs[s][j] : model.arms[s][j - LegJoints::kSize];
+      const omni_gait::JointLimit& l = leg ? model.limits.legs[s][j] : model.limits.arms[s][j - LegJoints::kSize];
+      if (!uj.present || !(l.lower > -1e9)) continue;
+      const double g = uj.fromUrdf(halt.at(uj.name));
+      if (g < l.lower - 1e-9 || g > l.upper + 1e-9)
+        outside += fmt("%s%s %+.3f rad, limits [%+.3f, %+.3f]", outside.empty() ? "" : "; ", uj.name.c_str(),
+                       halt.at(uj.name), uj.toUrdf(l.lower), uj.toUrdf(l.upper));
+    }
+  if (!outside.empty())
+    c->problems.push_back("the halt pose is outside the URDF's joint limits (" + outside +
+                          "): check joint_offsets and the limits in the URDF");
+}
+
+// ------------------------------------------------------------------------------------------------
+// 5. Joint speeds
+
+/// Each leg joint's speed at full gait velocity against its URDF limit, the time scale, and (with
+/// --gait) a problem for a pattern faster than a limit.
+void reportJointSpeeds(Check* c, const rb::RobotModel& model, const omni_gait::ValidConfig& valid) {
+  c->say(fmt("leg joint speeds of steady walking at full gait velocity (%s) [rad/s]:",
+             c->opt.gait_path.empty() ? "Table I; give --gait for your set" : c->opt.gait_path.c_str()));
   std::string fast;
   for (int s = 0; s < 2; ++s) {
     std::string line = fmt("  %-5s", kSide[s]);
@@ -518,54 +574,127 @@ int main(int argc, char** argv) {
         fast += fmt("%s%s (%s) %.3g > %.3g", fast.empty() ? "" : ", ", rb::canonicalLegJoint(s, j).c_str(),
                     model.legs[s][j].name.c_str(), need, lim);
     }
-    say(line + "   (needed/URDF limit)");
+    c->say(line + "   (needed/URDF limit)");
   }
   const std::string scale = valid.describeTimeScale();
-  say("time scale: " + (scale.empty() ? std::string("1 (the pattern plays as configured)") : scale));
-  if (!fast.empty() && !gait_path.empty())
-    problems.push_back("the gait needs more than the URDF's velocity limits (" + fast +
-                       fmt(" rad/s): the engine plays it %.3gx as fast; lower the step frequency C25 (C26, C27) or the "
-                           "step sizes in the gait, or raise <limit velocity> in the URDF if the servos are faster",
-                           valid.timeScale().factor));
+  c->say("time scale: " + (scale.empty() ? std::string("1 (the pattern plays as configured)") : scale));
+  if (!fast.empty() && !c->opt.gait_path.empty())
+    c->problems.push_back("the gait needs more than the URDF's velocity limits (" + fast +
+                          fmt(" rad/s): the engine plays it %.3gx as fast; lower the step frequency C25 (C26, C27) or "
+                              "the step sizes in the gait, or raise <limit velocity> in the URDF if the servos are "
+                              "faster",
+                              valid.timeScale().factor));
+}
 
-  // 6. Lengths and collisions.
+// ------------------------------------------------------------------------------------------------
+// 6. Lengths and collisions
+
+/// A problem when the legs differ in length.
+void checkLegLengths(Check* c, const rb::RobotModel& model) {
   const omni_gait::LegGeometry& gr = model.side_geometry[0];
   const omni_gait::LegGeometry& gl = model.side_geometry[1];
   if (std::fabs(gr.thigh - gl.thigh) > 1e-4 || std::fabs(gr.shank - gl.shank) > 1e-4)
-    problems.push_back(fmt("the legs differ in length (right thigh %.4f, shank %.4f; left thigh %.4f, shank %.4f m): the "
-                           "gait uses their mean; make them equal in the URDF (robot.yaml has no lengths)",
-                           gr.thigh, gr.shank, gl.thigh, gl.shank));
+    c->problems.push_back(fmt("the legs differ in length (right thigh %.4f, shank %.4f; left thigh %.4f, shank %.4f "
+                              "m): the gait uses their mean; make them equal in the URDF (robot.yaml has no lengths)",
+                              gr.thigh, gr.shank, gl.thigh, gl.shank));
+}
+
+/// Each link's collisions as the simulator takes them (mesh_bounds.h): a note per mesh of a link
+/// that collides only as meshes (its bounding box) or one problem, a note for meshes beside
+/// primitives, and a problem for a foot without a collision shape.
+void checkCollisions(Check* c, const rb::RobotModel& model, const std::vector<rb::CollisionShape>& shapes,
+                     const JointPoses& halt_joints) {
   std::map<std::string, std::pair<int, int>> kinds;  // link -> (primitives, meshes)
-  for (const rb::CollisionShape& c : shapes) {
-    if (c.kind == rb::CollisionShape::kMesh) ++kinds[c.link].second;
-    else ++kinds[c.link].first;
+  for (const rb::CollisionShape& s : shapes) {
+    if (s.kind == rb::CollisionShape::kMesh) ++kinds[s.link].second;
+    else ++kinds[s.link].first;
   }
   for (const auto& kv : kinds) {
     if (kv.second.first == 0) {
-      // As the simulator takes it (mesh_bounds.h): each mesh as its bounding box, or one problem.
-      for (const rb::CollisionShape& c : shapes) {
-        if (c.link != kv.first) continue;
+      for (const rb::CollisionShape& s : shapes) {
+        if (s.link != kv.first) continue;
         omni_gait_sim::MeshBox box;
         std::string why;
-        if (omni_gait_sim::meshBounds(c.mesh, c.size, omni_gait_sim::fileFolder(urdf_path), &box, &why)) {
-          say("note: link '" + kv.first + "': " + omni_gait_sim::meshBoxText(c.mesh, box));
+        if (omni_gait_sim::meshBounds(s.mesh, s.size, omni_gait_sim::fileFolder(c->opt.urdf_path), &box, &why)) {
+          c->say("note: link '" + kv.first + "': " + omni_gait_sim::meshBoxText(s.mesh, box));
         } else {
-          problems.push_back("link '" + kv.first + "' collides only as a mesh, and its mesh " + c.mesh +
-                             " cannot be read: " + why + "; " + omni_gait_sim::kMeshOnlyAdvice);
+          c->problems.push_back("link '" + kv.first + "' collides only as a mesh, and its mesh " + s.mesh +
+                                " cannot be read: " + why + "; " + omni_gait_sim::kMeshOnlyAdvice);
           break;
         }
       }
     } else if (kv.second.second > 0) {
-      say("note: link '" + kv.first + "': its mesh collisions are ignored, its boxes, spheres and cylinders used");
+      c->say("note: link '" + kv.first + "': its mesh collisions are ignored, its boxes, spheres and cylinders used");
     }
   }
   for (int s = 0; s < 2; ++s) {
     const std::string foot = halt_joints.at(model.legs[s][5].name).child;
     bool any = false;
-    for (const rb::CollisionShape& c : shapes) any |= c.link == foot && c.kind != rb::CollisionShape::kMesh;
+    for (const rb::CollisionShape& cs : shapes) any |= cs.link == foot && cs.kind != rb::CollisionShape::kMesh;
     if (!any && !kinds.count(foot))
-      problems.push_back("the " + std::string(kSide[s]) + " foot '" + foot +
-                         "' has no collision shape: add a <collision> box for its sole to that link in the URDF");
+      c->problems.push_back("the " + std::string(kSide[s]) + " foot '" + foot +
+                            "' has no collision shape: add a <collision> box for its sole to that link in the URDF");
   }
-  return finish();
+}
+
+// ------------------------------------------------------------------------------------------------
+// The run
+
+/// The sections in order, each printing as it goes; returns the exit status.
+int runChecks(Check* c) {
+  // The tree at the zero pose the description gives (offsets by the names it maps).
+  std::map<std::string, double> q_desc;
+  for (const auto& kv : c->rc.joint_offsets) q_desc[c->urdfName(kv.first)] = kv.second;
+  const JointPoses joints0 = rb::jointPoses(c->urdf, q_desc, &c->err);
+  if (joints0.empty() && !c->err.empty()) {
+    c->problems.push_back(c->opt.urdf_path + " is " + c->err);
+    return c->finish();
+  }
+  const NameMap limbs = findLimbs(joints0);
+  c->say(fmt("URDF %s%s%s", c->opt.urdf_path.c_str(),
+             c->opt.robot_path.empty() ? " (no robot description: canonical names, no offsets)"
+                                       : ", robot description ",
+             c->opt.robot_path.c_str()));
+
+  // 1. The names.
+  rb::RobotModel model;
+  std::vector<std::string> notes;
+  if (!rb::parseRobot(c->urdf, c->rc, &model, &c->err, &notes)) {
+    c->problems.push_back(namesProblem(*c, joints0, limbs));
+    return c->finish();
+  }
+  if (!checkNameMap(c, joints0, limbs, model)) return c->finish();
+  // 2. What the layer found.
+  reportModel(*c, model, notes);
+  // 3. The zero pose by forward kinematics, and the offsets it needs.
+  const std::vector<rb::CollisionShape> shapes = rb::collisionShapes(c->urdf, &c->err);
+  const double off_by = reportZeroPose(c, model, shapes);
+  // 4. The halt pose.
+  EngineRun run;
+  if (!runEngine(c, model, &run)) return c->finish();
+  if (c->opt.halt_only) {
+    printHaltPoseYaml(*c, model, run.halt);
+    c->halt_printed = true;
+    return c->finish();
+  }
+  const auto halt_links = rb::linkPoses(c->urdf, run.halt, &c->err);
+  const JointPoses halt_joints = rb::jointPoses(c->urdf, run.halt, &c->err);
+  reportSoles(c, model, run, shapes, halt_links, halt_joints, off_by);
+  checkHaltLimits(c, model, run.halt);
+  // 5. Joint speeds at full gait velocity against the URDF's limits.
+  reportJointSpeeds(c, model, run.valid);
+  // 6. Lengths and collisions.
+  checkLegLengths(c, model);
+  checkCollisions(c, model, shapes, halt_joints);
+  return c->finish();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  if (!parseOptions(argc, argv, &opt)) return 0;
+  Check check;
+  loadInputs(opt, &check);
+  return runChecks(&check);
 }
