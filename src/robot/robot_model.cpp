@@ -184,25 +184,67 @@ bool isCanonicalJoint(const std::string& name) {
   return false;
 }
 
-bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotModel* out,
-                std::string* error, std::vector<std::string>* notes) {
-  const JointNameMap& names = config.joint_names;
-  std::vector<std::string> local_notes;
-  if (!notes) notes = &local_notes;
+namespace {
+
+/// What the reading of one robot shares: the parsed URDF, the description, the gait's zero pose
+/// and the URDF joints mapped so far.
+struct RobotReading {
+  const urdf::ModelInterface& model;
+  const RobotConfig& config;
+  std::map<std::string, double> zero_pose;  ///< URDF name -> angle at the gait's zero [rad]
+  std::set<std::string> used;               ///< URDF joints mapped to a gait joint
+
+  /// The URDF joint the description maps `canonical` to (`canonical` itself when none).
+  std::string urdfName(const std::string& canonical) const {
+    auto it = config.joint_names.find(canonical);
+    return it == config.joint_names.end() || it->second.empty() ? canonical : it->second;
+  }
+  /// The zero offset of the gait joint `canonical` [rad] (0 when the description gives none).
+  double offsetOf(const std::string& canonical) const {
+    auto it = config.joint_offsets.find(canonical);
+    return it == config.joint_offsets.end() ? 0.0 : it->second;
+  }
+  /// The frame of URDF joint `j` in the root frame in the gait's zero pose.
+  Eigen::Isometry3d frameOf(const urdf::Joint& j) const {
+    return jointInRoot(model, j, [&](const std::string& urdf_name) {
+      auto it = zero_pose.find(urdf_name);
+      return it == zero_pose.end() ? 0.0 : it->second;
+    });
+  }
+  /// Reads the gait joint `canonical` from URDF joint `uj`, named `name` (each URDF joint once);
+  /// false with `*error`.
+  bool read(const urdf::Joint& uj, const std::string& name, const std::string& canonical,
+            const Eigen::Vector3d& expected_axis, UrdfJoint* joint, JointLimit* limit, std::string* error,
+            std::vector<std::string>* notes) {
+    if (!used.insert(name).second) {
+      *error = "joint '" + name + "' is mapped to two joints of the gait";
+      return false;
+    }
+    return readJoint(uj, frameOf(uj), offsetOf(canonical), canonical, expected_axis, joint, limit, error, notes);
+  }
+};
+
+/// urdfdom's model of `urdf_xml`; nullptr with `*error` when it is empty or does not parse.
+urdf::ModelInterfaceSharedPtr parseDescription(const std::string& urdf_xml, std::string* error) {
   if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
     *error = "robot_description is empty";
-    return false;
+    return nullptr;
   }
   std::string parse_error;
-  const urdf::ModelInterfaceSharedPtr model = parseQuietly(urdf_xml, &parse_error);
+  urdf::ModelInterfaceSharedPtr model = parseQuietly(urdf_xml, &parse_error);
   if (!model) {
     while (!parse_error.empty() && (parse_error.back() == '\n' || parse_error.back() == ' '))
       parse_error.pop_back();
     *error = "robot_description is not a valid URDF: " +
              (parse_error.empty() ? std::string("urdfdom could not parse it") : parse_error);
-    return false;
   }
-  for (const auto& kv : names) {
+  return model;
+}
+
+/// Checks the description's joint_names and joint_offsets keys and offsets, and fills the zero
+/// pose of `*r` from them; false with `*error` naming the first bad entry.
+bool readZeroPose(RobotReading* r, std::string* error) {
+  for (const auto& kv : r->config.joint_names) {
     if (!isCanonicalJoint(kv.first)) {
       *error = "joint_names/" + kv.first + " is not a joint of the gait (expected left_/right_ + "
                "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll, shoulder_pitch, "
@@ -210,13 +252,8 @@ bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotMod
       return false;
     }
   }
-  auto urdfName = [&](const std::string& canonical) {
-    auto it = names.find(canonical);
-    return it == names.end() || it->second.empty() ? canonical : it->second;
-  };
   // The gait's zero pose: every mapped joint at its offset (by URDF name), the others at 0.
-  std::map<std::string, double> zero_pose;
-  for (const auto& kv : config.joint_offsets) {
+  for (const auto& kv : r->config.joint_offsets) {
     if (!isCanonicalJoint(kv.first)) {
       *error = "joint_offsets/" + kv.first + " is not a joint of the gait (expected left_/right_ + "
                "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll, shoulder_pitch, "
@@ -229,119 +266,119 @@ bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotMod
       *error = m.str();
       return false;
     }
-    zero_pose[urdfName(kv.first)] = kv.second;
+    r->zero_pose[r->urdfName(kv.first)] = kv.second;
   }
-  auto angle = [&](const std::string& urdf_name) {
-    auto it = zero_pose.find(urdf_name);
-    return it == zero_pose.end() ? 0.0 : it->second;
-  };
-  auto offsetOf = [&](const std::string& canonical) {
-    auto it = config.joint_offsets.find(canonical);
-    return it == config.joint_offsets.end() ? 0.0 : it->second;
-  };
+  return true;
+}
 
-  RobotModel r;
-  r.name = model->getName();
+/// Reads both legs' joints into `*out`; false with `*error` when one is missing or unusable.
+bool readLegs(RobotReading* r, RobotModel* out, std::string* error, std::vector<std::string>* notes) {
   std::vector<std::string> missing;
-  std::set<std::string> used;
   for (int s = 0; s < 2; ++s) {
     for (int j = 0; j < LegJoints::kSize; ++j) {
       const std::string canonical = canonicalLegJoint(s, j);
-      const std::string name = urdfName(canonical);
-      urdf::JointConstSharedPtr uj = model->getJoint(name);
+      const std::string name = r->urdfName(canonical);
+      urdf::JointConstSharedPtr uj = r->model.getJoint(name);
       if (!uj) {
         missing.push_back(name == canonical ? name : name + " (" + canonical + ")");
         continue;
       }
-      if (!used.insert(name).second) {
-        *error = "joint '" + name + "' is mapped to two joints of the gait";
-        return false;
-      }
-      if (!readJoint(*uj, jointInRoot(*model, *uj, angle), offsetOf(canonical), canonical, kLegAxes[j],
-                     &r.legs[s][j], &r.limits.legs[s][j], error, notes))
+      if (!r->read(*uj, name, canonical, kLegAxes[j], &out->legs[s][j], &out->limits.legs[s][j], error, notes))
         return false;
     }
   }
   if (!missing.empty()) {
     std::string list;
     for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
-    *error = "URDF '" + r.name + "' lacks leg joint" + (missing.size() > 1 ? "s " : " ") + list +
+    *error = "URDF '" + out->name + "' lacks leg joint" + (missing.size() > 1 ? "s " : " ") + list +
              " (map other names with joint_names/<joint> in the robot description, or ~joint_names/<joint>)";
     return false;
   }
+  return true;
+}
 
+/// Reads the arms' joints into `*out` (optional: absent ones are named and noted, unless the
+/// description maps them); false with `*error` when a mapped one is missing or one is unusable.
+bool readArms(RobotReading* r, RobotModel* out, std::string* error, std::vector<std::string>* notes) {
   int arm_count = 0;
   std::vector<std::string> arm_missing;
   for (int s = 0; s < 2; ++s) {
     for (int j = 0; j < ArmJoints::kSize; ++j) {
       const std::string canonical = canonicalArmJoint(s, j);
-      const std::string name = urdfName(canonical);
-      urdf::JointConstSharedPtr uj = model->getJoint(name);
+      const std::string name = r->urdfName(canonical);
+      urdf::JointConstSharedPtr uj = r->model.getJoint(name);
       if (!uj) {
-        if (names.count(canonical)) {
+        if (r->config.joint_names.count(canonical)) {
           *error = "joint_names/" + canonical + " maps to '" + name + "', which the URDF lacks";
           return false;
         }
-        r.arms[s][j].name = name;
+        out->arms[s][j].name = name;
         arm_missing.push_back(name);
         continue;
       }
-      if (!used.insert(name).second) {
-        *error = "joint '" + name + "' is mapped to two joints of the gait";
-        return false;
-      }
-      if (!readJoint(*uj, jointInRoot(*model, *uj, angle), offsetOf(canonical), canonical, kArmAxes[j],
-                     &r.arms[s][j], &r.limits.arms[s][j], error, notes))
+      if (!r->read(*uj, name, canonical, kArmAxes[j], &out->arms[s][j], &out->limits.arms[s][j], error, notes))
         return false;
       ++arm_count;
     }
   }
-  r.has_arms = arm_count > 0;
-  if (r.has_arms && !arm_missing.empty()) {
+  out->has_arms = arm_count > 0;
+  if (out->has_arms && !arm_missing.empty()) {
     std::string list;
     for (const std::string& m : arm_missing) list += (list.empty() ? "" : ", ") + m;
     notes->push_back("URDF lacks arm joint(s) " + list + "; publishing the others");
   }
+  return true;
+}
 
-  // Geometry: joint origins at zero configuration, along the chain of each leg.
-  std::array<LegGeometry, 2> geo{};
-  for (int s = 0; s < 2; ++s) {
-    const auto hip = model->getJoint(r.legs[s][2].name);
-    const auto knee = model->getJoint(r.legs[s][3].name);
-    const auto ankle = model->getJoint(r.legs[s][4].name);
-    if (!isAbove(*model, hip->name, *knee) || !isAbove(*model, knee->name, *ankle)) {
-      *error = std::string("URDF joints ") + hip->name + ", " + knee->name + ", " + ankle->name +
-               " are not one chain from hip to ankle (hip pitch above knee above ankle pitch)";
-      return false;
-    }
-    for (int j = 0; j + 1 < LegJoints::kSize; ++j) {
-      const auto a = model->getJoint(r.legs[s][j].name);
-      const auto b = model->getJoint(r.legs[s][j + 1].name);
-      if (!isAbove(*model, a->name, *b)) {
-        notes->push_back("URDF joint '" + b->name + "' is not below '" + a->name +
-                         "'; the Leg Interface assumes the order hip yaw, hip roll, hip pitch, "
-                         "knee, ankle pitch, ankle roll");
-      }
-    }
-    // Lengths in the hip-pitch plane: the distances between the parallel pitch axes (a sideways
-    // knee offset along the axis is no part of the leg's length in the Leg Interface).
-    const Eigen::Isometry3d fh = jointInRoot(*model, *hip, angle);
-    const Eigen::Vector3d ph = fh.translation();
-    const Eigen::Vector3d pk = jointInRoot(*model, *knee, angle).translation();
-    const Eigen::Vector3d pa = jointInRoot(*model, *ankle, angle).translation();
-    const Eigen::Vector3d n = (fh.linear() * Eigen::Vector3d(hip->axis.x, hip->axis.y, hip->axis.z)).normalized();
-    const Eigen::Vector3d thigh = (pk - ph) - (pk - ph).dot(n) * n, shank = (pa - pk) - (pa - pk).dot(n) * n;
-    geo[s].thigh = thigh.norm();
-    geo[s].shank = shank.norm();
-    if (!(geo[s].thigh > 1e-6) || !(geo[s].shank > 1e-6)) {
-      std::ostringstream m;
-      m << "URDF leg " << sideName(s) << " has thigh " << geo[s].thigh << " m and shank "
-        << geo[s].shank << " m; both must be above 0 (hip pitch, knee and ankle pitch joint "
-        << "origins must differ)";
-      *error = m.str();
-      return false;
+/// The thigh and shank of leg `leg` (side `s`) in the hip-pitch plane at the gait's zero pose;
+/// false with `*error` when hip, knee and ankle are not one chain or a length is 0.
+bool legGeometry(const RobotReading& r, const std::array<UrdfJoint, LegJoints::kSize>& leg, int s, LegGeometry* geo,
+                 std::string* error, std::vector<std::string>* notes) {
+  const urdf::ModelInterface& model = r.model;
+  const auto hip = model.getJoint(leg[2].name);
+  const auto knee = model.getJoint(leg[3].name);
+  const auto ankle = model.getJoint(leg[4].name);
+  if (!isAbove(model, hip->name, *knee) || !isAbove(model, knee->name, *ankle)) {
+    *error = std::string("URDF joints ") + hip->name + ", " + knee->name + ", " + ankle->name +
+             " are not one chain from hip to ankle (hip pitch above knee above ankle pitch)";
+    return false;
+  }
+  for (int j = 0; j + 1 < LegJoints::kSize; ++j) {
+    const auto a = model.getJoint(leg[j].name);
+    const auto b = model.getJoint(leg[j + 1].name);
+    if (!isAbove(model, a->name, *b)) {
+      notes->push_back("URDF joint '" + b->name + "' is not below '" + a->name +
+                       "'; the Leg Interface assumes the order hip yaw, hip roll, hip pitch, "
+                       "knee, ankle pitch, ankle roll");
     }
   }
+  // Lengths in the hip-pitch plane: the distances between the parallel pitch axes (a sideways
+  // knee offset along the axis is no part of the leg's length in the Leg Interface).
+  const Eigen::Isometry3d fh = r.frameOf(*hip);
+  const Eigen::Vector3d ph = fh.translation();
+  const Eigen::Vector3d pk = r.frameOf(*knee).translation();
+  const Eigen::Vector3d pa = r.frameOf(*ankle).translation();
+  const Eigen::Vector3d n = (fh.linear() * Eigen::Vector3d(hip->axis.x, hip->axis.y, hip->axis.z)).normalized();
+  const Eigen::Vector3d thigh = (pk - ph) - (pk - ph).dot(n) * n, shank = (pa - pk) - (pa - pk).dot(n) * n;
+  geo->thigh = thigh.norm();
+  geo->shank = shank.norm();
+  if (!(geo->thigh > 1e-6) || !(geo->shank > 1e-6)) {
+    std::ostringstream m;
+    m << "URDF leg " << sideName(s) << " has thigh " << geo->thigh << " m and shank "
+      << geo->shank << " m; both must be above 0 (hip pitch, knee and ankle pitch joint "
+      << "origins must differ)";
+    *error = m.str();
+    return false;
+  }
+  return true;
+}
+
+/// Both legs' geometry into `*out` (their mean as the gait's, a note when they differ); false
+/// with `*error` as legGeometry().
+bool readGeometry(const RobotReading& r, RobotModel* out, std::string* error, std::vector<std::string>* notes) {
+  std::array<LegGeometry, 2> geo{};
+  for (int s = 0; s < 2; ++s)
+    if (!legGeometry(r, out->legs[s], s, &geo[s], error, notes)) return false;
   const double dt = std::fabs(geo[0].thigh - geo[1].thigh), ds = std::fabs(geo[0].shank - geo[1].shank);
   if (dt > 1e-4 || ds > 1e-4) {
     std::ostringstream m;
@@ -349,12 +386,30 @@ bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotMod
       << "; left thigh " << geo[1].thigh << ", shank " << geo[1].shank << " m); using their mean";
     notes->push_back(m.str());
   }
-  r.max_velocity = config.max_velocity;
-  r.side_geometry = geo;
-  r.geometry.thigh = 0.5 * (geo[0].thigh + geo[1].thigh);
-  r.geometry.shank = 0.5 * (geo[0].shank + geo[1].shank);
+  out->side_geometry = geo;
+  out->geometry.thigh = 0.5 * (geo[0].thigh + geo[1].thigh);
+  out->geometry.shank = 0.5 * (geo[0].shank + geo[1].shank);
   // Snap nearly equal links to equal, so the exact equal-link branch of the Leg Interface is used.
-  if (std::fabs(r.geometry.thigh - r.geometry.shank) < 1e-9) r.geometry.shank = r.geometry.thigh;
+  if (std::fabs(out->geometry.thigh - out->geometry.shank) < 1e-9) out->geometry.shank = out->geometry.thigh;
+  return true;
+}
+
+}  // namespace
+
+bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotModel* out,
+                std::string* error, std::vector<std::string>* notes) {
+  std::vector<std::string> local_notes;
+  if (!notes) notes = &local_notes;
+  const urdf::ModelInterfaceSharedPtr model = parseDescription(urdf_xml, error);
+  if (!model) return false;
+  RobotReading reading{*model, config, {}, {}};
+  if (!readZeroPose(&reading, error)) return false;
+  RobotModel r;
+  r.name = model->getName();
+  if (!readLegs(&reading, &r, error, notes) || !readArms(&reading, &r, error, notes) ||
+      !readGeometry(reading, &r, error, notes))
+    return false;
+  r.max_velocity = config.max_velocity;
   *out = r;
   return true;
 }
