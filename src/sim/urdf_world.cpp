@@ -9,7 +9,6 @@
 #include <cstdint>
 
 #include <cmath>
-#include <functional>
 #include <map>
 
 namespace omni_gait_sim {
@@ -58,6 +57,184 @@ double PhysicsModel::totalMass() const {
   return m;
 }
 
+namespace {
+
+/// Link `l`'s own entry (name, parent link `parent`, mass, centre of mass and inertia in its
+/// frame); its joint, body and pose in the body are set by the caller.
+Link ownLink(const urdf::Link& l, int parent) {
+  Link link;
+  link.name = l.name;
+  link.parent = parent;
+  if (l.inertial) {
+    const auto& in = *l.inertial;
+    const Eigen::Isometry3d T = toIso(in.origin);
+    link.mass = in.mass;
+    link.com = T.translation();
+    Eigen::Matrix3d I;
+    I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+    link.inertia = T.linear() * I * T.linear().transpose();
+  }
+  return link;
+}
+
+/// The joint above link `l` (stored as link `self`): its origin into `*link`, and when it moves
+/// a Joint in `m->joints` (`*movable`); false with `*err` for a zero axis or an unsupported type.
+bool readParentJoint(const urdf::Link& l, int self, PhysicsModel* m, Link* link, bool* movable, std::string* err) {
+  const auto& j = *l.parent_joint;
+  link->origin = toIso(j.parent_to_joint_origin_transform);
+  if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
+    *movable = true;
+    Joint jj;
+    jj.name = j.name;
+    jj.child_link = self;
+    jj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+    if (jj.axis.norm() < 1e-9) {
+      *err = "joint " + j.name + " has a zero axis";
+      return false;
+    }
+    jj.axis.normalize();
+    if (j.type == urdf::Joint::REVOLUTE && j.limits) {
+      jj.lower = j.limits->lower;
+      jj.upper = j.limits->upper;
+    }
+    if (j.limits) {
+      jj.effort = j.limits->effort;
+      jj.velocity = j.limits->velocity;
+    }
+    link->joint = static_cast<int>(m->joints.size());
+    m->joints.push_back(jj);
+  } else if (j.type != urdf::Joint::FIXED) {
+    *err = "joint " + j.name + ": only revolute, continuous and fixed joints are supported";
+    return false;
+  }
+  return true;
+}
+
+/// A collision mesh `g` of link `link_name` (which collides only as meshes) as its bounding box
+/// into `*s` (posed in the collision's frame), with a line in `m->notes`; false with `*err` when
+/// the mesh cannot be read.
+bool meshAsBox(const urdf::Geometry& g, const std::string& link_name, const std::string& urdf_dir, Shape* s,
+               PhysicsModel* m, std::string* err) {
+  std::string name = "(not a mesh)", why = "urdfdom gives no mesh for it";
+  MeshBox box;
+  bool ok = false;
+  if (g.type == urdf::Geometry::MESH) {
+    const auto& me = static_cast<const urdf::Mesh&>(g);
+    name = me.filename;
+    ok = meshBounds(me.filename, Eigen::Vector3d(me.scale.x, me.scale.y, me.scale.z), urdf_dir, &box, &why);
+  }
+  if (!ok) {
+    *err = "link " + link_name + " collides only as a mesh, and its mesh " + name + " cannot be read: " + why + "; " +
+           kMeshOnlyAdvice;
+    return false;
+  }
+  s->type = Shape::kBox;
+  s->dims = box.size();
+  s->pose.translate(box.centre());  // the box's centre in the collision's frame
+  m->notes.push_back("link " + link_name + ": " + meshBoxText(name, box));
+  return true;
+}
+
+/// Link `l`'s collision shapes into its body's (`link`: the link as stored); false with `*err`
+/// (meshAsBox()).
+bool readCollisions(const urdf::Link& l, const Link& link, const std::string& urdf_dir, PhysicsModel* m,
+                    std::string* err) {
+  // Meshes: a link's boxes, spheres and cylinders are used and its meshes ignored; a link that
+  // collides only as meshes collides as their bounding boxes (ODE's trimesh collisions are not
+  // used here).
+  bool primitive = false;
+  for (const auto& c : l.collision_array) {
+    if (!c || !c->geometry) continue;
+    const int t = c->geometry->type;
+    primitive |= t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER;
+  }
+  for (const auto& c : l.collision_array) {
+    if (!c || !c->geometry) continue;
+    const auto& g = c->geometry;
+    Shape s;
+    s.pose = link.in_body * toIso(c->origin);
+    if (g->type == urdf::Geometry::BOX) {
+      const auto& bx = static_cast<const urdf::Box&>(*g);
+      s.type = Shape::kBox;
+      s.dims = Eigen::Vector3d(bx.dim.x, bx.dim.y, bx.dim.z);
+    } else if (g->type == urdf::Geometry::SPHERE) {
+      s.type = Shape::kSphere;
+      s.dims.x() = static_cast<const urdf::Sphere&>(*g).radius;
+    } else if (g->type == urdf::Geometry::CYLINDER) {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*g);
+      s.type = Shape::kCylinder;
+      s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
+    } else if (primitive) {
+      continue;  // a mesh beside the link's primitives
+    } else if (!meshAsBox(*g, l.name, urdf_dir, &s, m, err)) {
+      return false;
+    }
+    m->bodies[link.body].shapes.push_back(s);
+  }
+  return true;
+}
+
+/// Stores link `l` (child of link `parent`, -1 for the root) and the tree below it, depth first
+/// (parents before their children): its joint, its body (a body of its own when its joint moves,
+/// else its parent's), its collisions. Stops at the first error, in `*err`.
+void readTree(const urdf::LinkConstSharedPtr& l, int parent, const std::string& urdf_dir, PhysicsModel* m,
+              std::string* err) {
+  if (!err->empty()) return;
+  Link link = ownLink(*l, parent);
+  const int self = static_cast<int>(m->links.size());
+  bool movable = false;
+  if (parent >= 0 && !readParentJoint(*l, self, m, &link, &movable, err)) return;
+  if (parent < 0 || movable) {
+    Body b;
+    b.name = l->name;
+    b.root_link = self;
+    link.body = static_cast<int>(m->bodies.size());
+    m->bodies.push_back(b);
+  } else {
+    link.body = m->links[parent].body;
+    link.in_body = m->links[parent].in_body * link.origin;
+  }
+  if (!readCollisions(*l, link, urdf_dir, m, err)) return;
+  m->links.push_back(link);
+  for (const auto& c : l->child_links) readTree(c, self, urdf_dir, m, err);
+}
+
+/// Lumps each body's links' masses into it (parallel axis theorem); false with `*error` for a
+/// body without mass or without a positive definite inertia.
+bool lumpBodies(PhysicsModel* m, std::string* error) {
+  for (auto& b : m->bodies) {
+    double mass = 0.0;
+    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+    for (const auto& l : m->links) {
+      if (m->bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      mass += l.mass;
+      mc += l.mass * (l.in_body * l.com);
+    }
+    if (!(mass > 0.0)) {
+      *error = "link " + b.name + " (a body of its own) has no mass";
+      return false;
+    }
+    b.mass = mass;
+    b.com = mc / mass;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const auto& l : m->links) {
+      if (m->bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      const Eigen::Matrix3d R = l.in_body.linear();
+      const Eigen::Vector3d d = l.in_body * l.com - b.com;
+      I += R * l.inertia * R.transpose() + l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    b.inertia = I;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+    if (!(es.eigenvalues().minCoeff() > 0.0)) {
+      *error = "link " + b.name + ": inertia tensor is not positive definite";
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
 bool PhysicsModel::fromUrdf(const std::string& xml, PhysicsModel* out, std::string* error, const std::string& urdf_dir) {
   if (xml.find("<robot") == std::string::npos) {
     *error = "robot_description is not a URDF (no <robot> element)";
@@ -72,148 +249,12 @@ bool PhysicsModel::fromUrdf(const std::string& xml, PhysicsModel* out, std::stri
   }
   PhysicsModel m;
   std::string err;
-  // Depth-first from the root: parents are stored before their children.
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& l, int parent) {
-        if (!err.empty()) return;
-        Link link;
-        link.name = l->name;
-        link.parent = parent;
-        if (l->inertial) {
-          const auto& in = *l->inertial;
-          const Eigen::Isometry3d T = toIso(in.origin);
-          link.mass = in.mass;
-          link.com = T.translation();
-          Eigen::Matrix3d I;
-          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-          link.inertia = T.linear() * I * T.linear().transpose();
-        }
-        const int self = static_cast<int>(m.links.size());
-        bool movable = false;
-        if (parent >= 0) {
-          const auto& j = *l->parent_joint;
-          link.origin = toIso(j.parent_to_joint_origin_transform);
-          if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
-            movable = true;
-            Joint jj;
-            jj.name = j.name;
-            jj.child_link = self;
-            jj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-            if (jj.axis.norm() < 1e-9) {
-              err = "joint " + j.name + " has a zero axis";
-              return;
-            }
-            jj.axis.normalize();
-            if (j.type == urdf::Joint::REVOLUTE && j.limits) {
-              jj.lower = j.limits->lower;
-              jj.upper = j.limits->upper;
-            }
-            if (j.limits) {
-              jj.effort = j.limits->effort;
-              jj.velocity = j.limits->velocity;
-            }
-            link.joint = static_cast<int>(m.joints.size());
-            m.joints.push_back(jj);
-          } else if (j.type != urdf::Joint::FIXED) {
-            err = "joint " + j.name + ": only revolute, continuous and fixed joints are supported";
-            return;
-          }
-        }
-        if (parent < 0 || movable) {
-          Body b;
-          b.name = l->name;
-          b.root_link = self;
-          link.body = static_cast<int>(m.bodies.size());
-          m.bodies.push_back(b);
-        } else {
-          link.body = m.links[parent].body;
-          link.in_body = m.links[parent].in_body * link.origin;
-        }
-        // Meshes: a link's boxes, spheres and cylinders are used and its meshes ignored; a link
-        // that collides only as meshes collides as their bounding boxes (ODE's trimesh collisions
-        // are not used here).
-        bool primitive = false;
-        for (const auto& c : l->collision_array) {
-          if (!c || !c->geometry) continue;
-          const int t = c->geometry->type;
-          primitive |= t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER;
-        }
-        for (const auto& c : l->collision_array) {
-          if (!c || !c->geometry) continue;
-          const auto& g = c->geometry;
-          Shape s;
-          s.pose = link.in_body * toIso(c->origin);
-          if (g->type == urdf::Geometry::BOX) {
-            const auto& bx = static_cast<const urdf::Box&>(*g);
-            s.type = Shape::kBox;
-            s.dims = Eigen::Vector3d(bx.dim.x, bx.dim.y, bx.dim.z);
-          } else if (g->type == urdf::Geometry::SPHERE) {
-            s.type = Shape::kSphere;
-            s.dims.x() = static_cast<const urdf::Sphere&>(*g).radius;
-          } else if (g->type == urdf::Geometry::CYLINDER) {
-            const auto& cy = static_cast<const urdf::Cylinder&>(*g);
-            s.type = Shape::kCylinder;
-            s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
-          } else if (primitive) {
-            continue;  // a mesh beside the link's primitives
-          } else {
-            std::string name = "(not a mesh)", why = "urdfdom gives no mesh for it";
-            MeshBox box;
-            bool ok = false;
-            if (g->type == urdf::Geometry::MESH) {
-              const auto& me = static_cast<const urdf::Mesh&>(*g);
-              name = me.filename;
-              ok = meshBounds(me.filename, Eigen::Vector3d(me.scale.x, me.scale.y, me.scale.z), urdf_dir, &box, &why);
-            }
-            if (!ok) {
-              err = "link " + l->name + " collides only as a mesh, and its mesh " + name + " cannot be read: " + why +
-                    "; " + kMeshOnlyAdvice;
-              return;
-            }
-            s.type = Shape::kBox;
-            s.dims = box.size();
-            s.pose.translate(box.centre());  // the box's centre in the collision's frame
-            m.notes.push_back("link " + l->name + ": " + meshBoxText(name, box));
-          }
-          m.bodies[link.body].shapes.push_back(s);
-        }
-        m.links.push_back(link);
-        for (const auto& c : l->child_links) visit(c, self);
-      };
-  visit(model->getRoot(), -1);
+  readTree(model->getRoot(), -1, urdf_dir, &m, &err);
   if (!err.empty()) {
     *error = err;
     return false;
   }
-  // Lump the links' masses into their bodies (parallel axis theorem).
-  for (auto& b : m.bodies) {
-    double mass = 0.0;
-    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
-    for (const auto& l : m.links) {
-      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
-      mass += l.mass;
-      mc += l.mass * (l.in_body * l.com);
-    }
-    if (!(mass > 0.0)) {
-      *error = "link " + b.name + " (a body of its own) has no mass";
-      return false;
-    }
-    b.mass = mass;
-    b.com = mc / mass;
-    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (const auto& l : m.links) {
-      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
-      const Eigen::Matrix3d R = l.in_body.linear();
-      const Eigen::Vector3d d = l.in_body * l.com - b.com;
-      I += R * l.inertia * R.transpose() + l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-    }
-    b.inertia = I;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-    if (!(es.eigenvalues().minCoeff() > 0.0)) {
-      *error = "link " + b.name + ": inertia tensor is not positive definite";
-      return false;
-    }
-  }
+  if (!lumpBodies(&m, error)) return false;
   for (auto& j : m.joints) {
     j.child_body = m.links[j.child_link].body;
     j.parent_body = m.links[m.links[j.child_link].parent].body;
