@@ -25,7 +25,12 @@ if(CATKIN_ENABLE_TESTING)
     test/engine/test_engine.cpp
     test/engine/test_properties.cpp
     test/engine/test_continuity.cpp
+    test/engine/test_fused_angles.cpp
+    test/engine/test_limit_cycle_reference.cpp
     test/engine/test_feedback.cpp
+    test/engine/test_feedback_correction.cpp
+    test/engine/test_feedback_channel.cpp
+    test/engine/test_feedback_config.cpp
     test/engine/test_start_stop.cpp
     test/engine/alloc_counter.cpp)
   target_link_libraries(test_engine omni_gait_yaml gtest_main)
