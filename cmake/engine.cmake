@@ -39,7 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_gait_pattern_cli PRIVATE
     OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GAIT_PATTERN_BIN="$<TARGET_FILE:gait_pattern>")
-  target_include_directories(test_gait_pattern_cli PRIVATE src)  # node/node_param_table.h: the node's rows
+  target_include_directories(test_gait_pattern_cli PRIVATE src)  # node_param_table.h: the node's rows
   target_link_libraries(test_gait_pattern_cli omni_gait_engine gtest_main)
   add_dependencies(test_gait_pattern_cli gait_pattern)
 endif()

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "node/node_param_table.h"
+#include "node_param_table.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback_config.h"
 #include "param_range_text.h"
@@ -92,7 +92,7 @@ void printParamRow(const omni_gait::ParamEntry<Config>& p, const Config& default
 void printNodeParamTable() {
   using omni_gait::node::NodeParam;
   using omni_gait::node::NodeValue;
-  std::printf("gait_node's own parameters (`src/node/node_param_table.h`: `nodeParams()`; the default is the "
+  std::printf("gait_node's own parameters (`src/node_param_table.h`: `nodeParams()`; the default is the "
               "`NodeSettings` member's initializer; `<joint>`: each canonical joint name, e.g. `right_knee`):\n\n");
   std::printf("| name | type | default | unit | range | live or at start | meaning |\n");
   std::printf("|---|---|---|---|---|---|---|\n");

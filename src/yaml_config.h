@@ -8,7 +8,7 @@
 #include "omni_gait/config.h"
 #include "omni_gait/feedback_config.h"
 #include "omni_gait/limit_cycle_reference.h"
-#include "node/node_param_table.h"  // nodeParamKeys(): the gait node's keys, which loadConfigYaml skips
+#include "node_param_table.h"  // nodeParamKeys(): the gait node's keys, which loadConfigYaml skips
 
 namespace omni_gait {
 

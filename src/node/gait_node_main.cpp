@@ -16,7 +16,7 @@
 //             by the engine); ~arm_halt_pitch, ~arm_halt_roll, ~arm_halt_extension, ~arm_swing at
 //             start (config.h); ~feedback/... live (feedback_config.h); the node's own (~rate,
 //             ~max_velocity/{x,y,phi}, ~cmd_timeout, ..., ~joint_names/<joint>, ~joint_offsets/<joint>)
-//             with their defaults, ranges and whether live: nodeParams() in node/node_param_table.h
+//             with their defaults, ranges and whether live: nodeParams() in node_param_table.h
 //             (docs/tuning.md's generated parameter tables show all of them)
 // Said once each (outside the tick): joint_targets without a subscriber any more, /clock or
 // joint_states silent for 1 s, a live parameter deleted (re-published with the value in force);
@@ -29,7 +29,7 @@
 #include <cstring>
 
 #include "node/gait_node.h"
-#include "node/node_param_table.h"
+#include "node_param_table.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "gait_node");

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "node/node_param_table.h"
+#include "node_param_table.h"
 #include "robot/robot_model.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback_config.h"

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "node/node_param_table.h"
+#include "node_param_table.h"
 #include "omni_gait/feedback_config.h"
 #include "reference_gait.h"
 
@@ -108,7 +108,7 @@ TEST(GaitPatternCli, DefaultModeStartsFromTheHaltPose) {
 
 TEST(GaitPatternCli, DocsParameterTablesAreTheGeneratedOnes) {
   // The tables of docs/tuning.md between its markers are exactly `gait_pattern --param-table`, generated
-  // from the engine's parameter table (config.h), gait_node's (src/node/node_param_table.h) and
+  // from the engine's parameter table (config.h), gait_node's (src/node_param_table.h) and
   // the balance feedback's (feedback_config.h): regenerate them when a parameter changes.
   std::ifstream f(OMNI_GAIT_SOURCE_DIR "/docs/tuning.md");
   ASSERT_TRUE(f.good());

@@ -1,4 +1,4 @@
-// gait_node's parameter table (src/node/node_param_table.h) against the node's reader and
+// gait_node's parameter table (src/node_param_table.h) against the node's reader and
 // validation (node_params.cpp), without a ROS master: every key once, every default valid and in
 // its range, every numeric bound refused just outside and accepted just inside, with the error
 // lines of before.
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "node/node_param_table.h"
+#include "node_param_table.h"
 #include "node/node_params.h"
 #include "param_range_text.h"
 

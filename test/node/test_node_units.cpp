@@ -177,7 +177,7 @@ TEST(UrdfRobot, BadInputsGiveOneLine) {
 }
 
 TEST(NodeParams, TheNodeReadsEveryKeyOfTheOneList) {
-  // nodeParamKeys() (node/node_param_table.h) is what a gait config file may hold for the node; the node
+  // nodeParamKeys() (node_param_table.h) is what a gait config file may hold for the node; the node
   // must know each (none reported unknown) and only those (another is).
   const std::map<std::string, std::function<void(XmlRpc::XmlRpcValue&)>> sample{
       {"rate", [](XmlRpc::XmlRpcValue& v) { v = 50.0; }},

@@ -3,7 +3,9 @@
 // defaults) and the one table of them (nodeParams(): key, unit, validated range, live or read at
 // start, meaning). The node's reader and validation (node_params.cpp), the YAML loader's list of
 // node keys (nodeParamKeys(), yaml_config.h) and `gait_pattern --param-table` (docs/tuning.md's
-// table) all come from it. No ROS; not real-time safe.
+// table) all come from it. No ROS; not real-time safe. It lives beside yaml_config.h rather than in
+// src/node/ because the engine's YAML loader and gait_pattern need it too (nothing outside src/node/
+// includes src/node/).
 #pragma once
 
 #include <Eigen/Core>
