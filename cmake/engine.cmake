@@ -25,7 +25,12 @@ if(CATKIN_ENABLE_TESTING)
     test/engine/test_engine.cpp
     test/engine/test_properties.cpp
     test/engine/test_continuity.cpp
+    test/engine/test_fused_angles.cpp
+    test/engine/test_limit_cycle_reference.cpp
     test/engine/test_feedback.cpp
+    test/engine/test_feedback_correction.cpp
+    test/engine/test_feedback_channel.cpp
+    test/engine/test_feedback_config.cpp
     test/engine/test_start_stop.cpp
     test/engine/alloc_counter.cpp)
   target_link_libraries(test_engine omni_gait_yaml gtest_main)
@@ -34,7 +39,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(test_gait_pattern_cli PRIVATE
     OMNI_GAIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GAIT_PATTERN_BIN="$<TARGET_FILE:gait_pattern>")
-  target_include_directories(test_gait_pattern_cli PRIVATE src)  # node/node_param_table.h: the node's rows
+  target_include_directories(test_gait_pattern_cli PRIVATE src)  # node_param_table.h: the node's rows
   target_link_libraries(test_gait_pattern_cli omni_gait_engine gtest_main)
   add_dependencies(test_gait_pattern_cli gait_pattern)
 endif()
