@@ -7,7 +7,7 @@ if(pybind11_FOUND AND TARGET omni_gait_sim AND TARGET omni_gait_probe)
   set_property(TARGET omni_gait_sim omni_gait_robot omni_gait_mesh PROPERTY POSITION_INDEPENDENT_CODE ON)
   # A plain MODULE library on pybind11::module (what pybind11_add_module does, in terms catkin_lint
   # can follow): the extension's name, hidden symbols.
-  add_library(omni_gait_python MODULE src/python/omni_gait_module.cpp)
+  add_library(omni_gait_python MODULE python/omni_gait/_omni_gait.cpp)
   set_target_properties(omni_gait_python PROPERTIES OUTPUT_NAME _omni_gait PREFIX ""
     SUFFIX "${PYTHON_MODULE_EXTENSION}" CXX_VISIBILITY_PRESET hidden
     LIBRARY_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/${CATKIN_PACKAGE_PYTHON_DESTINATION})

@@ -3,7 +3,7 @@
 # walk_probe drives the engine through the robot layer (omni_gait_robot): the same leg
 # geometry, joint limits and joint signs as gait_node.
 # Its run is a library (walk_probe_run.h), which the Python binding calls too (the in-process backend).
-add_library(omni_gait_probe STATIC src/tools/walk_probe_run.cpp)
+add_library(omni_gait_probe STATIC src/tools/walk_probe_run.cpp src/tools/walk_probe_report.cpp)
 set_target_properties(omni_gait_probe PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(omni_gait_probe PUBLIC src/tools PRIVATE include src src/sim)
 target_link_libraries(omni_gait_probe PUBLIC omni_gait_sim omni_gait_yaml omni_gait_controller omni_gait_robot)

@@ -118,9 +118,12 @@ namespace {
 
 /// readTextFile(path, what) parsed as YAML into `*root`; malformed YAML: "malformed <what>
 /// '<path>': <the parser's message>".
-bool readYamlFile(const std::string& path, const std::string& what, YAML::Node* root, std::string* error) {
+/// With `given` (YAML text handed over in memory), that text instead of the file; `path` names it.
+bool readYamlFile(const std::string& path, const std::string& what, YAML::Node* root, std::string* error,
+                  const std::string* given = nullptr) {
   std::string text;
-  if (!readTextFile(path, what, &text, error)) return false;
+  if (given) text = *given;
+  else if (!readTextFile(path, what, &text, error)) return false;
   try {
     *root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
@@ -130,11 +133,11 @@ bool readYamlFile(const std::string& path, const std::string& what, YAML::Node* 
   return true;
 }
 
-}  // namespace
-
-bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {
+/// loadConfigYaml's body: the file `path`, or with `given` that text.
+bool loadConfig(const std::string& path, const std::string* given, GaitConfig* gait, ArmConfig* arms,
+                std::string* error) {
   YAML::Node root;
-  if (!readYamlFile(path, "config file", &root, error)) return false;
+  if (!readYamlFile(path, "config file", &root, error, given)) return false;
   if (root.IsNull()) {
     *error = "config file '" + path + "' is empty";
     return false;
@@ -182,9 +185,10 @@ bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, 
   return true;
 }
 
-bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::string* error) {
+/// loadFeedbackYaml's body: the file `path`, or with `given` that text.
+bool loadFeedback(const std::string& path, const std::string* given, FeedbackConfig* config, std::string* error) {
   YAML::Node root;
-  if (!readYamlFile(path, "feedback config file", &root, error)) return false;
+  if (!readYamlFile(path, "feedback config file", &root, error, given)) return false;
   const std::string where = "feedback config file '" + path + "'";
   if (!root.IsMap() || !root["feedback"] || !root["feedback"].IsMap()) {
     *error = where + " has no map 'feedback' (feedback: {enabled: false, ...})";
@@ -239,6 +243,26 @@ bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::stri
   }
   *config = c;
   return true;
+}
+
+}  // namespace
+
+bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, std::string* error) {
+  return loadConfig(path, nullptr, gait, arms, error);
+}
+
+bool loadConfigYamlText(const std::string& text, const std::string& name, GaitConfig* gait, ArmConfig* arms,
+                        std::string* error) {
+  return loadConfig(name, &text, gait, arms, error);
+}
+
+bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::string* error) {
+  return loadFeedback(path, nullptr, config, error);
+}
+
+bool loadFeedbackYamlText(const std::string& text, const std::string& name, FeedbackConfig* config,
+                          std::string* error) {
+  return loadFeedback(name, &text, config, error);
 }
 
 bool saveReferenceYaml(const std::string& path, const LimitCycleReference& reference, std::string* error) {

@@ -33,6 +33,14 @@ bool loadConfigYaml(const std::string& path, GaitConfig* gait, ArmConfig* arms, 
 /// false with one line in `*error` naming the key (as feedback/<name>), `*config` untouched.
 bool loadFeedbackYaml(const std::string& path, FeedbackConfig* config, std::string* error);
 
+/// loadConfigYaml and loadFeedbackYaml of YAML text (e.g. a scenario's merged gait config, handed
+/// over by the Python binding) instead of a file: the same parser and checks; `name` stands for the
+/// file's path in the error lines.
+bool loadConfigYamlText(const std::string& text, const std::string& name, GaitConfig* gait, ArmConfig* arms,
+                        std::string* error);
+bool loadFeedbackYamlText(const std::string& text, const std::string& name, FeedbackConfig* config,
+                          std::string* error);
+
 /// Saves the balance feedback's limit-cycle reference (limit_cycle_reference.h), recorded by a
 /// walk, to `path` as YAML: `reference: {phase_bins: 36, velocity_bins: 5, cells: [[j, i, pitch,
 /// roll, pitch_rate, roll_rate, confidence], ...]}`, one row per cell with a confidence above 0

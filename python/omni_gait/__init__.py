@@ -9,6 +9,8 @@ binding, the extension module omni_gait._omni_gait), so their numbers are the to
 GaitController is gait_node's whole tick (command mapping, balance feedback on an IMU sample, engine,
 targets, odometry), the C++ class gait_node and walk_probe call;
 walk_probe(args) is the walk_probe command line's run in this process (trace and report returned);
+walk_run(run) the same run described by a dict (configs as files or YAML text, segments, pushes,
+...), its trace returned as numpy arrays by column name and its report as values;
 normalize_command(cmd_vel, max_velocity) is gait_node's command mapping (the controller's, V~ of
 eq. (20)), bounded_command(cmd_vel, max_velocity, p) that with the p-norm bound (V^).
 `share(path)` finds a file of the package (config/, urdf/) in the source tree or the install space.
@@ -16,9 +18,9 @@ eq. (20)), bounded_command(cmd_vel, max_velocity, p) that with the p-norm bound 
 import os
 
 from ._omni_gait import (GaitController, GaitEngine, Simulator, bounded_command, normalize_command,  # noqa: F401
-                         walk_probe)
+                         walk_probe, walk_run)
 
-__all__ = ['GaitEngine', 'GaitController', 'Simulator', 'walk_probe', 'normalize_command', 'bounded_command', 'share']
+__all__ = ['GaitEngine', 'GaitController', 'Simulator', 'walk_probe', 'walk_run', 'normalize_command', 'bounded_command', 'share']
 
 
 def share(*parts):

@@ -1,5 +1,6 @@
 """The scenario of run_scenario: its file format and validation, the configs merged for a run and
-the programs' own checks of them (gait_pattern, walk_probe --check), walk_probe's command line.
+the programs' own checks of them (gait_pattern, walk_probe's check), the in-process run's
+description (probe_run, for the binding's walk_run) and the same run as walk_probe's command line.
 
 Scenario (YAML; every field but duration and commands optional):
     duration: 30.0                      # simulated seconds
@@ -19,9 +20,7 @@ Scenario (YAML; every field but duration and commands optional):
 """
 import math
 import os
-import shutil
 import subprocess
-import tempfile
 import xml.etree.ElementTree as ET
 
 import yaml
@@ -236,11 +235,11 @@ def _servo_entries(servo):
             yield entry
 
 
-def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
-    """Writes the servo file (the robot's, config/servo.yaml by default, with the scenario's servo
-    overrides), the gait config (gait_config with the scenario's gait_params) and the simulator
-    file (config/sim.yaml with the scenario's sim overrides) into tmp; returns (servo_path,
-    gait_path, sim_path)."""
+def merged_configs(pkg, scenario, gait_config, robot=None):
+    """The configs a run of `scenario` uses, as dicts: the servo file (the robot's,
+    config/servo.yaml by default, with the scenario's servo overrides), the gait config
+    (gait_config with the scenario's gait_params and feedback) and the simulator file
+    (config/sim.yaml with the scenario's sim overrides); returns (servo, gait, sim)."""
     robot = as_robot(robot, pkg)
     servo = {}
     with open(robot.servo) as f:
@@ -260,15 +259,9 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
         for entry in _servo_entries(servo):
             if k in entry:
                 entry[k] *= f
-    servo_path = os.path.join(tmp, 'servo.yaml')
-    with open(servo_path, 'w') as f:
-        yaml.safe_dump(servo, f)
     with open(os.path.join(pkg, 'config', 'sim.yaml')) as f:
         simfile = yaml.safe_load(f)
     simfile.update(scenario.get('sim') or {})
-    sim_path = os.path.join(tmp, 'sim_config.yaml')
-    with open(sim_path, 'w') as f:
-        yaml.safe_dump(simfile, f)
 
     with open(gait_config) as f:
         gait = yaml.safe_load(f) or {}
@@ -283,11 +276,23 @@ def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
     if scenario.get('feedback_reference'):   # run_scenario --reference (an absolute path)
         gait['feedback_reference'] = scenario['feedback_reference']
     gait['cmd_timeout'] = CMD_TIMEOUT
-    gait_path = os.path.join(tmp, 'gait.yaml')
-    with open(gait_path, 'w') as f:
-        yaml.safe_dump(gait, f)
-    return servo_path, gait_path, sim_path
+    return servo, gait, simfile
 
+
+# The merged configs' file names (write_merged_configs), also the names of their YAML texts in a
+# run description (probe_run): walk_probe's error lines name them so.
+MERGED_NAMES = ('servo.yaml', 'gait.yaml', 'sim_config.yaml')
+
+
+def write_merged_configs(tmp, pkg, scenario, gait_config, robot=None):
+    """Writes merged_configs() into tmp (servo.yaml, gait.yaml, sim_config.yaml); returns
+    (servo_path, gait_path, sim_path)."""
+    paths = []
+    for name, data in zip(MERGED_NAMES, merged_configs(pkg, scenario, gait_config, robot)):
+        paths.append(os.path.join(tmp, name))
+        with open(paths[-1], 'w') as f:
+            yaml.safe_dump(data, f)
+    return tuple(paths)
 
 
 def check_gait_config(path):
@@ -305,35 +310,26 @@ def check_gait_config(path):
 def check_simulation(s, pkg, robot, gait_config):
     """None when the simulator accepts what this scenario would start it with (the gait config with
     the scenario's gait_params, config/sim.yaml, the robot's servo file with the scenario's servo
-    overrides and preset, the obstacles, the pushes): walk_probe's `--check` (through the binding)
-    with the arguments of the in-process run, which loads them as a run does and builds the simulator
-    (omni_gait_sim::Simulator::create validates them with the simulator's own ranges). Else its
-    one error line."""
+    overrides and preset, the obstacles, the pushes): walk_probe's check (through the binding's
+    walk_run, `check`) of the in-process run's description, which loads them as a run does and
+    builds the simulator (omni_gait_sim::Simulator::create validates them with the simulator's own
+    ranges). Else its one error line (the merged configs named servo.yaml, gait.yaml, sim_config.yaml)."""
     robot = as_robot(robot, pkg)
-    tmp = tempfile.mkdtemp(prefix='omni_gait_check_')
+    run = probe_run(s, *merged_configs(pkg, s, gait_config, robot), robot)
+    run['check'] = True
     try:
-        servo_path, gait_path, sim_path = write_merged_configs(tmp, pkg, s, gait_config, robot)
-        try:
-            _omni_gait.walk_probe(['--check'] + probe_arguments(s, gait_path, servo_path, sim_path, robot))
-            return None
-        except ValueError as e:
-            msg = str(e).replace('walk_probe: error: ', '')
-    finally:
-        shutil.rmtree(tmp, ignore_errors=True)
-    for t in (gait_path, servo_path, sim_path):   # the merged files are gone: name what they came from
-        msg = msg.replace(t, os.path.basename(t))
-    return msg
+        _omni_gait.walk_run(run, trace=False, report=False)
+        return None
+    except ValueError as e:
+        return str(e).replace('walk_probe: error: ', '')
 
 
-def probe_arguments(s, gait_path, servo_path, sim_path, robot):
-    """walk_probe's command line for scenario s on `robot` (a Robot), without --trace and --json
-    (the binding returns both): commands become segments of
-    whole control ticks (command i from gait tick max(1, tick_of(at)) on, as through ROS), the gait
-    velocity V~ from cmd_vel by the controller's command mapping (the binding's normalize_command,
-    gait_node's own: the robot description's max_velocity or the default, the gait config's on
-    top), a zero command without walk_in_place a stop."""
-    with open(gait_path) as f:
-        gait = yaml.safe_load(f) or {}
+def probe_segments(s, gait, robot):
+    """The segments of scenario s's in-process run, [(V~ (3) or None for a stop, seconds)]: commands
+    become segments of whole control ticks (command i from gait tick max(1, tick_of(at)) on, as
+    through ROS), the gait velocity V~ from cmd_vel by the controller's command mapping (the
+    binding's normalize_command, gait_node's own: the robot description's max_velocity or the
+    default, the gait config's (a dict) on top), a zero command without walk_in_place a stop."""
     mv = robot.max_velocity()
     mv.update(gait.get('max_velocity') or {})
     max_velocity = (mv['x'], mv['y'], mv['phi'])
@@ -342,18 +338,9 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot):
     for i, c in enumerate(s['commands']):
         starts[min(K, max(1, tick_of(c['at'])))] = i
     bounds = sorted(starts)
-    args = ['--config', gait_path, '--servo', servo_path, '--sim', sim_path, '--urdf', robot.urdf,
-            '--rate', str(1.0 / DT)]
-    if robot.description:
-        args += ['--robot', robot.description]
-    if feedback_on(gait):   # closed loop, as gait_node with this config
-        # From tick 1: gait_node's first tick is the first /clock after 0 (tick 0 has none there).
-        args += ['--feedback', gait_path, '--feedback-from', '%.6f' % DT]
-        if gait.get('feedback_reference'):   # as gait_node's ~feedback_reference
-            args += ['--reference', gait['feedback_reference']]
     segs = []
     if bounds and bounds[0] > 0:
-        segs.append('stop,%.6f' % (bounds[0] * DT))
+        segs.append((None, bounds[0] * DT))
     for n, k0 in enumerate(bounds):
         k1 = bounds[n + 1] if n + 1 < len(bounds) else K + 1   # one tick more: the gait state of tick K
         if k1 <= k0:
@@ -361,16 +348,53 @@ def probe_arguments(s, gait_path, servo_path, sim_path, robot):
         c = s['commands'][starts[k0]]
         v = _omni_gait.normalize_command((c['vx'], c['vy'], c['wz']), max_velocity)
         T = (k1 - k0) * DT
-        if any(x != 0.0 for x in v) or c['walk_in_place']:
-            segs.append('%.17g,%.17g,%.17g,%.6f' % (v[0], v[1], v[2], T))
-        else:
-            segs.append('stop,%.6f' % T)
-    for seg in segs:
-        args += ['--segment', seg]
+        segs.append((v if any(x != 0.0 for x in v) or c['walk_in_place'] else None, T))
+    return segs
+
+
+def probe_run(s, servo, gait, sim, robot):
+    """The in-process run of scenario s on `robot` (a Robot) as walk_run's run description (a dict,
+    the binding's ProbeRun): the merged configs (dicts, merged_configs()) as YAML text, the segments
+    (probe_segments), the pushes and obstacles; the closed loop as gait_node's with this config."""
+    servo_name, gait_name, sim_name = MERGED_NAMES
+    run = {'config': gait_name, 'config_text': yaml.safe_dump(gait), 'servo': servo_name,
+           'servo_text': yaml.safe_dump(servo), 'sim': sim_name, 'sim_text': yaml.safe_dump(sim),
+           'urdf': robot.urdf, 'rate': 1.0 / DT}
+    if robot.description:
+        run['robot'] = robot.description
+    if feedback_on(gait):   # closed loop, as gait_node with this config
+        # From tick 1: gait_node's first tick is the first /clock after 0 (tick 0 has none there).
+        run.update(feedback=gait_name, feedback_text=run['config_text'], feedback_from=round(DT, 6))
+        if gait.get('feedback_reference'):   # as gait_node's ~feedback_reference
+            run['reference'] = gait['feedback_reference']
+    # The durations and push times as walk_probe's command line gives them (6 decimals).
+    run['segments'] = [{'velocity': v or (0.0, 0.0, 0.0), 'walk': v is not None, 'duration': round(T, 6)}
+                       for v, T in probe_segments(s, gait, robot)]
+    run['pushes'] = [{'time': round(tick_of(p['at']) * DT, 6), 'link': p['link'], 'impulse': list(p['impulse']),
+                      'duration': p['duration']} for p in s['pushes']]   # duration 0: one physics step
+    run['obstacles'] = [{'size': list(o['size']), 'pose': list(o['pose'])} for o in s['obstacles']]
+    return run
+
+
+def probe_arguments(s, gait_path, servo_path, sim_path, robot):
+    """walk_probe's command line for scenario s on `robot` (a Robot), the merged configs in files
+    (write_merged_configs), without --trace and --json: the same run as probe_run's description
+    (run_scenario --keep-logs writes it beside the files)."""
+    with open(gait_path) as f:
+        gait = yaml.safe_load(f) or {}
+    args = ['--config', gait_path, '--servo', servo_path, '--sim', sim_path, '--urdf', robot.urdf,
+            '--rate', str(1.0 / DT)]
+    if robot.description:
+        args += ['--robot', robot.description]
+    if feedback_on(gait):   # closed loop, as gait_node with this config
+        args += ['--feedback', gait_path, '--feedback-from', '%.6f' % DT]
+        if gait.get('feedback_reference'):   # as gait_node's ~feedback_reference
+            args += ['--reference', gait['feedback_reference']]
+    for v, T in probe_segments(s, gait, robot):
+        args += ['--segment', '%.17g,%.17g,%.17g,%.6f' % (v[0], v[1], v[2], T) if v else 'stop,%.6f' % T]
     for p in s['pushes']:
         args += ['--push', '%.6f,%s,%.17g,%.17g,%.17g,%.17g' % (   # duration 0: one physics step
             tick_of(p['at']) * DT, p['link'], p['impulse'][0], p['impulse'][1], p['impulse'][2], p['duration'])]
     for o in s['obstacles']:
         args += ['--obstacle', ','.join('%.17g' % x for x in o['size'] + o['pose'])]
     return args
-

@@ -167,9 +167,12 @@ bool ServoConfig::paramsFor(const std::string& joint, const std::string& role, S
   return true;
 }
 
-bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error) {
+namespace {
+
+/// loadSimConfig's body: the file `path`, or with `text` that text (`path` names it in errors).
+bool loadSim(const std::string& path, const std::string* text, SimConfig* out, std::string* error) {
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = text ? YAML::Load(*text) : YAML::LoadFile(path);
     SimConfig c = *out;
     if (root.IsNull()) return true;
     if (!root.IsMap()) {
@@ -210,9 +213,10 @@ bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error) 
   }
 }
 
-bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* error) {
+/// loadServoConfig's body: the file `path`, or with `text` that text (`path` names it in errors).
+bool loadServo(const std::string& path, const std::string* text, ServoConfig* out, std::string* error) {
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    const YAML::Node root = text ? YAML::Load(*text) : YAML::LoadFile(path);
     ServoConfig c;
     if (root["default"]) {
       std::map<std::string, double> m;
@@ -260,6 +264,24 @@ bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* err
     *error = path + ": " + e.what();
     return false;
   }
+}
+
+}  // namespace
+
+bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error) {
+  return loadSim(path, nullptr, out, error);
+}
+
+bool loadSimConfigText(const std::string& text, const std::string& name, SimConfig* out, std::string* error) {
+  return loadSim(name, &text, out, error);
+}
+
+bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* error) {
+  return loadServo(path, nullptr, out, error);
+}
+
+bool loadServoConfigText(const std::string& text, const std::string& name, ServoConfig* out, std::string* error) {
+  return loadServo(name, &text, out, error);
 }
 
 }  // namespace omni_gait_sim

@@ -95,5 +95,10 @@ bool loadSimConfig(const std::string& path, SimConfig* out, std::string* error);
 /// an error (the names under `joints` are the URDF's and
 /// are checked by Simulator::create).
 bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* error);
+/// loadSimConfig and loadServoConfig of YAML text (e.g. a scenario's merged config, handed over by
+/// the Python binding) instead of a file: the same parser and checks; `name` stands for the file's
+/// path in the error lines.
+bool loadSimConfigText(const std::string& text, const std::string& name, SimConfig* out, std::string* error);
+bool loadServoConfigText(const std::string& text, const std::string& name, ServoConfig* out, std::string* error);
 
 }  // namespace omni_gait_sim

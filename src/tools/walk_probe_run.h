@@ -71,13 +71,22 @@
 //   and every correction of the tick, FeedbackCorrection's members [rad; phase_rate 1], else 0).
 //
 // Exit status: 0 when the robot did not fall, 1 when it fell, 2 on bad options or files.
+//
+// In one process (the Python binding's omni_gait.walk_run, run_scenario's in-process backend):
+// a ProbeRun describes the run (what the options describe; parseProbeArgs fills it from them, the
+// binding from a dict, configs as YAML text if need be), runProbe runs it and gives a ProbeResult:
+// the trace as columns (TraceColumns, the CSV's numbers), the report's values (probeReport: what
+// --json writes, as a ReportValue tree) and the summary's numbers.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace omni_gait_probe {
@@ -110,16 +119,172 @@ class TextSink {
   std::string* text_ = nullptr;
 };
 
+/// A YAML file of the run (gait, feedback, sim or servo config): the file `path`, or YAML `text`
+/// handed over in memory (then parsed by the same loader; `path` names it in the error lines).
+struct YamlSource {
+  std::string path;
+  std::string text;
+  bool inMemory() const { return !text.empty(); }
+  bool given() const { return !path.empty() || !text.empty(); }
+};
+
+/// --segment: the normalized gait velocity V~ (vx, vy, vphi) for `duration` [s]; walk false: stop.
+struct Segment {
+  std::array<double, 3> v{{0.0, 0.0, 0.0}};
+  bool walk = true;
+  double duration = 0.0;
+};
+
+/// --push: a world-frame impulse [N s] at `link`'s centre of mass from sim time `time` [s] on,
+/// spread over `duration` [s].
+struct PushSpec {
+  double time = 0.0;
+  std::string link;
+  std::array<double, 3> impulse{{0.0, 0.0, 0.0}};
+  double duration = 0.05;
+};
+
+/// --obstacle: a static box, edge lengths [m], centre [m] and roll pitch yaw [rad].
+struct ObstacleSpec {
+  std::array<double, 3> size{{0.0, 0.0, 0.0}};
+  std::array<double, 6> pose{{0.0, 0.0, 0.0, 0.0, 0.0, 0.0}};
+};
+
+/// One run: what walk_probe's options describe (the option of each member in its comment).
+struct ProbeRun {
+  YamlSource config;                                  ///< --config (none: Table I)
+  std::vector<std::pair<std::string, double>> params; ///< --param NAME=VALUE, in order
+  std::string urdf, robot;                            ///< --urdf (none: the package's), --robot
+  YamlSource sim, servo;                              ///< --sim, --servo (none: the package's)
+  std::string preset;                                 ///< --preset
+  double rate = 100.0;                                ///< --rate [Hz]
+  std::vector<Segment> segments;                      ///< --segment (none: 1,0,0,10)
+  std::vector<PushSpec> pushes;                       ///< --push
+  std::vector<ObstacleSpec> obstacles;                ///< --obstacle
+  double restart_hold = 0.0;                          ///< --restart-hold [s]
+  bool soft_start = false, finish_stop = false, start_in_place = false;  ///< the switches
+  double in_place_time = 0.0;                         ///< --in-place-time [s]
+  YamlSource feedback;                                ///< --feedback (none: open loop)
+  std::string reference, save_reference;              ///< --reference, --save-reference
+  double feedback_from = 0.0;                         ///< --feedback-from [s]
+  std::vector<std::pair<double, double>> imu_dropouts;  ///< --imu-dropout t0,t1
+  bool check = false;                                 ///< --check: load and validate, do not run
+  bool servo_keys = false;                            ///< --servo-keys (the parser stops there)
+  std::string trace_path, json_path;                  ///< --trace, --json (files, on request)
+};
+
+/// The checks of one --segment, --push, --obstacle (ProbeError with the option's line).
+Segment makeSegment(const std::array<double, 3>& v, bool walk, double duration);
+PushSpec makePush(double time, const std::string& link, const std::array<double, 3>& impulse, double duration);
+ObstacleSpec makeObstacle(const std::vector<double>& values);  ///< 6 or 9 values
+
+/// walk_probe's options (without the program name) into `*run`; ProbeError on a bad option.
+void parseProbeArgs(const std::vector<std::string>& args, ProbeRun* run);
+
+/// The trace: one column per name (walk_probe_run.h's --trace columns), one row per control tick,
+/// the numbers the --trace CSV holds (its decimals).
+struct TraceColumns {
+  std::vector<std::string> names;
+  std::vector<std::vector<double>> values;  ///< values[column][row]
+};
+
+/// The report (--json's schema): null, true/false, a number (as --json writes it, 6 significant
+/// digits: `text`; integral when it has no '.' or exponent), a string, a list or a map (in order).
+struct ReportValue {
+  enum class Kind { kNull, kBool, kNumber, kString, kList, kMap };
+  Kind kind = Kind::kNull;
+  bool boolean = false;
+  std::string text;  ///< kNumber: the number as written; kString: the string
+  std::vector<ReportValue> items;
+  std::vector<std::pair<std::string, ReportValue>> fields;
+  bool multiline = false;  ///< a list written one item per line
+
+  static ReportValue null() { return ReportValue(); }
+  static ReportValue of(bool b);
+  static ReportValue number(double v);  ///< non-finite: null
+  static ReportValue integer(long long v);
+  static ReportValue string(const std::string& s);
+  static ReportValue list(bool multiline = false);
+  static ReportValue map();
+  ReportValue& add(const std::string& key, ReportValue v);  ///< a map's field
+  ReportValue& push(ReportValue v);                         ///< a list's item
+  bool integral() const;    ///< kNumber without '.' or exponent (JSON's integer)
+  double value() const;     ///< kNumber's value
+  std::string json() const; ///< the --json text
+};
+
+/// A segment as it ran: mean velocities in the heading frame [m/s, m/s, rad/s].
+struct SegmentResult {
+  Segment seg;
+  double start = 0, duration = 0, vx = 0, vy = 0, wz = 0;
+  bool fell = false;
+};
+
+/// A push as it ran (applied_at, tau: the sim time and motion phase when it was applied).
+struct PushResult {
+  PushSpec spec;
+  bool applied = false;
+  double applied_at = -1.0, tau = 0.0;
+  int support = 0;
+};
+
+/// Tracking error of one leg joint [rad] (commanded minus measured): RMS and largest magnitude.
+struct JointError {
+  std::string joint;
+  double rms = 0.0, max = 0.0;
+};
+
+/// The feedback's summary (closed loop only).
+struct FeedbackSummary {
+  bool enabled = false;
+  int status = 0;  ///< FeedbackStatus
+  double confidence = 0.0, active_time = 0.0;
+  std::uint64_t dropouts = 0, rejected_samples = 0;
+  double max_deviation[2] = {0.0, 0.0};
+};
+
+/// What a run gives: the summary's numbers, the segments and pushes, the tracking errors (all
+/// ticks, walking ticks; the leg joints in order) and, when asked, the trace as columns.
+struct ProbeResult {
+  int status = 0;  ///< 0: did not fall (or check), 1: fell
+  bool checked = false;  ///< --check: nothing ran
+  bool fell = false;
+  double fall_time = -1.0;
+  std::string fall_reason;
+  double sim_time = 0.0, wall_time = 0.0;
+  std::array<double, 4> final_pose{{0.0, 0.0, 0.0, 0.0}};  ///< x, y, z [m], yaw [rad]
+  double max_tilt = 0.0, time_scale = 1.0;
+  double heat = 0.0, distance = 0.0;  ///< sum of tau^2 dt [N^2 m^2 s]; the trunk's path [m]
+  std::size_t touch_downs = 0;
+  double shock_mean = 0.0, shock_max = 0.0;  ///< gear shock [N m/s]
+  std::vector<SegmentResult> segments;
+  std::vector<PushResult> pushes;
+  bool closed_loop = false;
+  FeedbackSummary feedback;
+  std::vector<JointError> tracking_error, tracking_error_walking;
+  TraceColumns trace;
+};
+
 /// Where a run's output goes, and when it stops early.
 struct ProbeIo {
   TextSink* out = nullptr;          ///< the report lines (walk_probe's standard output); required
   std::string* trace = nullptr;     ///< non-null: the --trace CSV into this string instead of a file
   std::string* json = nullptr;      ///< non-null: the --json report into this string instead of a file
+  bool columns = false;             ///< the trace as columns into ProbeResult::trace
   double timeout = 0.0;             ///< wall time after which the run throws ProbeTimeout [s]; 0: none
   std::function<bool()> interrupted;  ///< polled every 100 control ticks; true: throws ProbeInterrupted
 };
 
-/// One walk_probe run with the command-line arguments `args` (without the program name).
+/// Runs `run` (checked first as the command line is): the report lines into io.out, the trace
+/// into io.trace or run.trace_path and as columns (io.columns). Throws ProbeError (bad options or
+/// files), ProbeTimeout, ProbeInterrupted.
+ProbeResult runProbe(ProbeRun run, const ProbeIo& io);
+
+/// The --json report of a run.
+ReportValue probeReport(const ProbeRun& run, const ProbeResult& result);
+
+/// One walk_probe run with the command-line arguments `args` (without the program name):
+/// parseProbeArgs, runProbe, the --json report into io.json or --json's file.
 /// Returns walk_probe's exit status: 0 when the robot did not fall (or --check, --servo-keys),
 /// 1 when it fell. Throws ProbeError (bad options or files), ProbeTimeout, ProbeInterrupted.
 int runWalkProbe(const std::vector<std::string>& args, const ProbeIo& io);

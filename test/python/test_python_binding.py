@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Tests of the Python binding (python/omni_gait, src/python/omni_gait_module.cpp).
+"""Tests of the Python binding (python/omni_gait, python/omni_gait/_omni_gait.cpp).
 
 The binding calls the same C++ as the command-line tools, so its numbers must be theirs exactly:
 the engine's pattern against `gait_pattern` (every column, %.17g), a walk of engine and simulator
@@ -310,6 +310,76 @@ class WalkProbe(unittest.TestCase):
         self.assertIsNone(plain['trace'])
         self.assertIsNone(plain['json'])
         self.assertEqual(plain['stdout'], p.stdout)
+
+    # ARGS as walk_run's run description.
+    RUN = {'config': CONFIG, 'segments': [{'velocity': (0, 0, 0), 'duration': 1}, {'velocity': (1, 0.2, 0.3), 'duration': 2},
+                                          {'walk': False, 'duration': 1}],
+           'pushes': [{'time': 1.5, 'link': 'base_link', 'impulse': (0.8, 0.3, 0)}]}
+
+    def test_a_run_description_is_the_command_line_s_run(self):
+        """walk_run of ARGS as data: the same status and report lines; the trace columns are the
+        CSV's numbers, the report's values what json.loads makes of --json (all but wall time);
+        csv and json give the same texts as walk_probe's."""
+        cli = omni_gait.walk_probe(self.ARGS, trace=True, report=True)
+        got = omni_gait.walk_run(self.RUN, csv=True, json=True)
+        self.assertEqual(got['status'], cli['status'])
+        self.assertEqual(got['stdout'], cli['stdout'])
+        self.assertEqual(got['csv'], cli['trace'])
+        rows = list(csv.reader(io.StringIO(cli['trace'])))
+        self.assertEqual(list(got['trace']), rows[0])
+        for i, name in enumerate(rows[0]):
+            col = got['trace'][name]
+            self.assertIsInstance(col, np.ndarray)
+            self.assertEqual(col.tolist(), [float(r[i]) for r in rows[1:]], name)
+        wall = re.compile(r'"wall_time": [^,]*,')
+        self.assertEqual(wall.sub('', got['json']), wall.sub('', cli['json']))
+        import json
+        want = json.loads(cli['json'])
+        for d in (want, got['report']):
+            del d['wall_time']
+        self.assertEqual(got['report'], want)
+        self.assertEqual(type(got['report']['segments'][0]['index']), int)
+        self.assertTrue(got['report']['pushes'][0]['applied'])
+
+    def test_configs_as_yaml_text_are_the_files(self):
+        """config_text, servo_text, sim_text, feedback_text: the loaders of the files on the same
+        text, so the run is the one from the files bit for bit; errors name the text's path key."""
+        texts = {}
+        for key, path in (('config', CONFIG), ('servo', SERVO), ('sim', SIM), ('feedback', FEEDBACK)):
+            with open(path) as f:
+                texts[key + '_text'] = f.read()
+        files = dict(self.RUN, servo=SERVO, sim=SIM, feedback=FEEDBACK)
+        text = dict(self.RUN, config='merged gait', servo='merged servo', sim='merged sim', feedback='fb', **texts)
+        a, b = omni_gait.walk_run(files), omni_gait.walk_run(text)
+        self.assertEqual(a['stdout'], b['stdout'])
+        for name in a['trace']:
+            self.assertEqual(a['trace'][name].tolist(), b['trace'][name].tolist(), name)
+        self.assertNotEqual(a['trace']['fb_gate'].max(), 0.0)   # closed loop
+        with self.assertRaisesRegex(ValueError, "^walk_probe: error: config file 'merged gait': unknown parameter 'C99'$"):
+            omni_gait.walk_run({'config': 'merged gait', 'config_text': 'C99: 1\n', 'check': True})
+        with self.assertRaisesRegex(ValueError, '^walk_probe: error: bad servo: '):
+            omni_gait.walk_run({'config': CONFIG, 'servo': 'bad servo', 'servo_text': 'default: [1\n', 'check': True})
+
+    def test_bad_run_descriptions_are_one_value_error(self):
+        for run, words in (({'bogus': 1}, "walk_run: unknown key 'bogus'"),
+                           ({'rate': 'fast'}, 'walk_run: rate: wrong type (str)'),
+                           ({'segments': [{'duration': -1}]}, 'walk_probe: error: segment duration must be positive'),
+                           ({'segments': [{'velocity': (1, 0)}]}, 'walk_run: segments.velocity must have 3 components'),
+                           ({'segments': [{'speed': 1}]}, "walk_run: segments: unknown key 'speed'"),
+                           ({'pushes': [{'time': -1, 'link': 'base_link', 'impulse': (1, 0, 0)}]},
+                            'walk_probe: error: --push time must be >= 0'),
+                           ({'obstacles': [{'size': (0, 1, 1), 'pose': (0, 0, 0)}]},
+                            'walk_probe: error: --obstacle sizes must be positive'),
+                           ({'imu_dropouts': [(2, 1)]}, 'walk_run: imu_dropouts: each takes (t0, t1) with t1 > t0'),
+                           ({'imu_dropouts': [(1, 2)]}, 'walk_probe: error: --imu-dropout needs --feedback')):
+            with self.subTest(run=run):
+                with self.assertRaises(ValueError) as c:
+                    omni_gait.walk_run(dict(run, config=CONFIG, check=True))
+                self.assertTrue(str(c.exception).startswith(words), str(c.exception))
+        ok = omni_gait.walk_run({'config': CONFIG, 'check': True, 'obstacles': [{'size': (1, 1, 0.02), 'pose': (1, 0, 0.01)}]})
+        self.assertEqual((ok['status'], ok['trace'], ok['report']), (0, None, None))
+        self.assertIn('check passed', ok['stdout'])
+        self.assertIn('1 obstacles', ok['stdout'])
 
     def test_bad_options_and_files_are_one_value_error(self):
         for args, words in ((['--bogus'], "walk_probe: error: unknown option '--bogus'"),

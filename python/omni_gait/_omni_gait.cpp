@@ -7,6 +7,9 @@
 //   sim = Simulator("urdf/omni_gait.urdf", "config/sim.yaml", "config/servo.yaml", start=...)
 //   st = sim.step(dict(zip(eng.joint_names, out["targets"])), duration=0.01)
 //
+//   res = walk_run({"config": "config/nimbro_op_sim.yaml", "segments": [{"velocity": (1, 0, 0), "duration": 5}]})
+//   res["trace"]["x"], res["report"]["fell"]                  # numpy arrays by column, report values
+//
 // The same C++ as gait_pattern and walk_probe, so the numbers are theirs bit for bit. Bad input
 // (unknown names, NaN, a bad file) raises ValueError with the tools' one-line message; nothing
 // is half-applied.
@@ -14,7 +17,9 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <stdexcept>
@@ -406,6 +411,26 @@ class PySimulator {
   std::vector<std::string> names_;
 };
 
+/// ProbeError (bad options or files), ProbeTimeout and ProbeInterrupted as walk_probe()'s Python errors.
+template <class F>
+auto probeErrors(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const omni_gait_probe::ProbeTimeout& e) {
+    throw py::value_error(std::string("walk_probe: ") + e.what());
+  } catch (const omni_gait_probe::ProbeError& e) {
+    throw py::value_error(std::string("walk_probe: error: ") + e.what());
+  } catch (const omni_gait_probe::ProbeInterrupted&) {
+    throw py::error_already_set();
+  }
+}
+
+/// The caller's Ctrl-C, polled by the run.
+bool interrupted() {
+  py::gil_scoped_acquire gil;
+  return PyErr_CheckSignals() != 0;  // a pending KeyboardInterrupt stays set for the caller
+}
+
 /// walk_probe's run in this process (walk_probe_run.h) with the GIL released; a Ctrl-C stops it.
 py::dict walkProbe(const std::vector<std::string>& args, bool trace, bool report, double timeout) {
   std::string out, trace_text, json_text;
@@ -415,26 +440,200 @@ py::dict walkProbe(const std::vector<std::string>& args, bool trace, bool report
   io.trace = trace ? &trace_text : nullptr;
   io.json = report ? &json_text : nullptr;
   io.timeout = timeout;
-  io.interrupted = [] {
-    py::gil_scoped_acquire gil;
-    return PyErr_CheckSignals() != 0;  // a pending KeyboardInterrupt stays set for the caller
-  };
-  int status = 0;
-  try {
+  io.interrupted = interrupted;
+  const int status = probeErrors([&] {
     py::gil_scoped_release nogil;
-    status = omni_gait_probe::runWalkProbe(args, io);
-  } catch (const omni_gait_probe::ProbeTimeout& e) {
-    throw py::value_error(std::string("walk_probe: ") + e.what());
-  } catch (const omni_gait_probe::ProbeError& e) {
-    throw py::value_error(std::string("walk_probe: error: ") + e.what());
-  } catch (const omni_gait_probe::ProbeInterrupted&) {
-    throw py::error_already_set();
-  }
+    return omni_gait_probe::runWalkProbe(args, io);
+  });
   py::dict d;
   d["status"] = status;
   d["stdout"] = out;
   d["trace"] = trace ? py::object(py::str(trace_text)) : py::object(py::none());
   d["json"] = report ? py::object(py::str(json_text)) : py::object(py::none());
+  return d;
+}
+
+/// The run description's keys (walk_run's doc string).
+const char* const kRunKeys[] = {
+    "config", "config_text", "params", "urdf", "robot", "sim", "sim_text", "servo", "servo_text", "preset", "rate",
+    "segments", "pushes", "obstacles", "restart_hold", "soft_start", "finish_stop", "start_in_place",
+    "in_place_time", "feedback", "feedback_text", "reference", "save_reference", "feedback_from", "imu_dropouts",
+    "check", "trace_path", "json_path"};
+
+/// A value of the run description by key, cast to T (ValueError naming the key when it is not one).
+template <class T>
+T runValue(const py::handle& v, const std::string& key) {
+  try {
+    return v.cast<T>();
+  } catch (const py::cast_error&) {
+    fail("walk_run: " + key + ": wrong type (" + std::string(py::str(py::type::of(v).attr("__name__"))) + ")");
+  }
+}
+
+std::array<double, 3> array3(const py::handle& v, const std::string& key) {
+  const auto x = runValue<std::vector<double>>(v, key);
+  if (x.size() != 3) fail("walk_run: " + key + " must have 3 components, got " + std::to_string(x.size()));
+  return {{x[0], x[1], x[2]}};
+}
+
+/// One item of a list of maps: its keys among `allowed`.
+py::dict runItem(const py::handle& v, const std::string& key, std::initializer_list<const char*> allowed) {
+  const py::dict d = runValue<py::dict>(v, key);
+  for (const auto& kv : d) {
+    const std::string k = py::str(kv.first);
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (!ok) fail("walk_run: " + key + ": unknown key '" + k + "'");
+  }
+  return d;
+}
+
+void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
+  if (d.contains("segments"))
+    for (const auto& s : runValue<py::list>(d["segments"], "segments")) {
+      const py::dict g = runItem(s, "segments", {"velocity", "walk", "duration"});
+      const bool walk = g.contains("walk") ? runValue<bool>(g["walk"], "segments.walk") : true;
+      const std::array<double, 3> v =
+          g.contains("velocity") ? array3(g["velocity"], "segments.velocity") : std::array<double, 3>{{0, 0, 0}};
+      if (!g.contains("duration")) fail("walk_run: segments: a segment needs a duration");
+      run->segments.push_back(omni_gait_probe::makeSegment(v, walk, runValue<double>(g["duration"], "segments.duration")));
+    }
+  if (d.contains("pushes"))
+    for (const auto& p : runValue<py::list>(d["pushes"], "pushes")) {
+      const py::dict g = runItem(p, "pushes", {"time", "link", "impulse", "duration"});
+      if (!g.contains("time") || !g.contains("link") || !g.contains("impulse"))
+        fail("walk_run: pushes: a push needs time, link and impulse");
+      const double duration = g.contains("duration") ? runValue<double>(g["duration"], "pushes.duration")
+                                                     : omni_gait_probe::PushSpec{}.duration;
+      run->pushes.push_back(omni_gait_probe::makePush(runValue<double>(g["time"], "pushes.time"),
+                                                      runValue<std::string>(g["link"], "pushes.link"),
+                                                      array3(g["impulse"], "pushes.impulse"), duration));
+    }
+  if (d.contains("obstacles"))
+    for (const auto& o : runValue<py::list>(d["obstacles"], "obstacles")) {
+      const py::dict g = runItem(o, "obstacles", {"size", "pose"});
+      if (!g.contains("size") || !g.contains("pose")) fail("walk_run: obstacles: an obstacle needs size and pose");
+      std::vector<double> v = runValue<std::vector<double>>(g["size"], "obstacles.size");
+      const std::vector<double> pose = runValue<std::vector<double>>(g["pose"], "obstacles.pose");
+      if (v.size() != 3 || (pose.size() != 3 && pose.size() != 6))
+        fail("walk_run: obstacles: size takes 3 values, pose 3 or 6");
+      v.insert(v.end(), pose.begin(), pose.end());
+      run->obstacles.push_back(omni_gait_probe::makeObstacle(v));
+    }
+  if (d.contains("imu_dropouts"))
+    for (const auto& w : runValue<py::list>(d["imu_dropouts"], "imu_dropouts")) {
+      const auto t = runValue<std::vector<double>>(w, "imu_dropouts");
+      if (t.size() != 2 || !(t[1] > t[0])) fail("walk_run: imu_dropouts: each takes (t0, t1) with t1 > t0");
+      run->imu_dropouts.emplace_back(t[0], t[1]);
+    }
+}
+
+/// The run description (a dict, walk_run's doc string) as walk_probe's ProbeRun.
+omni_gait_probe::ProbeRun probeRun(const py::dict& d) {
+  for (const auto& kv : d) {
+    const std::string k = py::str(kv.first);
+    bool known = false;
+    for (const char* key : kRunKeys) known = known || k == key;
+    if (!known) fail("walk_run: unknown key '" + k + "'");
+  }
+  omni_gait_probe::ProbeRun run;
+  auto text = [&](const char* k, std::string* out) {
+    if (d.contains(k) && !d[k].is_none()) *out = runValue<std::string>(d[k], k);
+  };
+  auto number = [&](const char* k, double* out) {
+    if (d.contains(k)) *out = runValue<double>(d[k], k);
+  };
+  auto flag = [&](const char* k, bool* out) {
+    if (d.contains(k)) *out = runValue<bool>(d[k], k);
+  };
+  text("config", &run.config.path);
+  text("config_text", &run.config.text);
+  text("urdf", &run.urdf);
+  text("robot", &run.robot);
+  text("sim", &run.sim.path);
+  text("sim_text", &run.sim.text);
+  text("servo", &run.servo.path);
+  text("servo_text", &run.servo.text);
+  text("preset", &run.preset);
+  text("feedback", &run.feedback.path);
+  text("feedback_text", &run.feedback.text);
+  text("reference", &run.reference);
+  text("save_reference", &run.save_reference);
+  text("trace_path", &run.trace_path);
+  text("json_path", &run.json_path);
+  number("rate", &run.rate);
+  number("restart_hold", &run.restart_hold);
+  number("in_place_time", &run.in_place_time);
+  number("feedback_from", &run.feedback_from);
+  flag("soft_start", &run.soft_start);
+  flag("finish_stop", &run.finish_stop);
+  flag("start_in_place", &run.start_in_place);
+  flag("check", &run.check);
+  if (d.contains("params"))
+    for (const auto& kv : runValue<py::dict>(d["params"], "params"))
+      run.params.emplace_back(runValue<std::string>(kv.first, "params"), runValue<double>(kv.second, "params"));
+  runLists(d, &run);
+  return run;
+}
+
+/// The report as Python values: maps as dicts, lists, numbers as json.loads gives --json's.
+py::object reportObject(const omni_gait_probe::ReportValue& v) {
+  using Kind = omni_gait_probe::ReportValue::Kind;
+  switch (v.kind) {
+    case Kind::kNull: return py::none();
+    case Kind::kBool: return py::bool_(v.boolean);
+    case Kind::kNumber:
+      if (v.integral()) return py::int_(std::stoll(v.text));
+      return py::float_(v.value());
+    case Kind::kString: return py::str(v.text);
+    case Kind::kList: {
+      py::list l;
+      for (const auto& item : v.items) l.append(reportObject(item));
+      return std::move(l);
+    }
+    case Kind::kMap: {
+      py::dict d;
+      for (const auto& kv : v.fields) d[py::str(kv.first)] = reportObject(kv.second);
+      return std::move(d);
+    }
+  }
+  return py::none();
+}
+
+/// walk_probe's run of a run description (a dict) in this process, with the GIL released.
+py::dict walkRun(const py::dict& description, bool trace, bool report, bool csv, bool json, double timeout) {
+  const omni_gait_probe::ProbeRun run = probeErrors([&] { return probeRun(description); });
+  std::string out, csv_text;
+  omni_gait_probe::TextSink out_sink(&out);
+  omni_gait_probe::ProbeIo io;
+  io.out = &out_sink;
+  io.trace = csv ? &csv_text : nullptr;
+  io.columns = trace;
+  io.timeout = timeout;
+  io.interrupted = interrupted;
+  const omni_gait_probe::ProbeResult result = probeErrors([&] {
+    py::gil_scoped_release nogil;
+    return omni_gait_probe::runProbe(run, io);
+  });
+  py::dict d;
+  d["status"] = result.status;
+  d["stdout"] = out;
+  py::object columns = py::none(), values = py::none(), json_text = py::none();
+  if (trace && !result.checked) {
+    py::dict c;
+    for (std::size_t i = 0; i < result.trace.names.size(); ++i)
+      c[py::str(result.trace.names[i])] = vec(result.trace.values[i]);
+    columns = c;
+  }
+  if ((report || json) && !result.checked) {
+    const omni_gait_probe::ReportValue tree = omni_gait_probe::probeReport(run, result);
+    if (report) values = reportObject(tree);
+    if (json) json_text = py::str(tree.json());
+  }
+  d["trace"] = columns;
+  d["report"] = values;
+  d["csv"] = csv && !result.checked ? py::object(py::str(csv_text)) : py::object(py::none());
+  d["json"] = json_text;
   return d;
 }
 
@@ -545,6 +744,26 @@ command or a max_velocity not positive.)doc");
         py::arg("command"), py::arg("max_velocity"), py::arg("p") = omni_gait::GaitConfig{}.C21, R"doc(
 Eq. (20) whole: V~ of normalize_command divided by its p-norm ||V~||_p when that exceeds 1 (p =
 C21, Table I's 3.5 by default): the bounded target V^ the engine slews towards.)doc");
+
+  m.def("walk_run", &walkRun, py::arg("run"), py::arg("trace") = true, py::arg("report") = true,
+        py::arg("csv") = false, py::arg("json") = false, py::arg("timeout") = 0.0, R"doc(
+walk_probe's run of a run description in this process (src/tools/walk_probe_run.h's ProbeRun; what
+walk_probe's options describe, as data). `run` is a dict; every key is optional:
+  config, sim, servo, feedback: file paths, or config_text, sim_text, servo_text, feedback_text:
+    YAML text parsed by the same loaders as the files (the path key, if given, names the text in
+    error lines); params {name: value} (--param); urdf, robot (paths); preset; rate [Hz];
+  segments [{"velocity": (vx, vy, vphi) V~, "walk": True, "duration": s}] (walk False: a stop);
+  pushes [{"time": s, "link": name, "impulse": (3) N s, "duration": s (0.05)}];
+  obstacles [{"size": (3) m, "pose": (3) or (6): x y z [m] roll pitch yaw [rad]}];
+  restart_hold, soft_start, finish_stop, start_in_place, in_place_time; reference, save_reference
+  (paths), feedback_from [s], imu_dropouts [(t0, t1)]; check; trace_path, json_path (files too).
+Returns {"status": 0 (did not fall) or 1 (fell), "stdout": walk_probe's report lines, "trace":
+{column: numpy array} (trace=True; the --trace columns, one row per control tick, the CSV's
+numbers), "report": the --json report's values (report=True; dicts, lists, numbers as json.loads
+gives them), "csv": the --trace CSV text (csv=True), "json": the --json text (json=True)}; with
+check True only status and stdout. ValueError with walk_probe's line on a bad description or
+file ("walk_probe: error: ...") and after `timeout` [s] of wall time (0: none); a Ctrl-C raises
+KeyboardInterrupt. The GIL is released while it runs.)doc");
 
   m.def("walk_probe", &walkProbe, py::arg("args"), py::arg("trace") = false, py::arg("report") = false,
         py::arg("timeout") = 0.0, R"doc(
