@@ -637,11 +637,8 @@ py::dict walkRun(const py::dict& description, bool trace, bool report, bool csv,
   return d;
 }
 
-}  // namespace
-
-PYBIND11_MODULE(_omni_gait, m) {
-  m.doc() = "omni_gait: the gait engine, robot layer and simulator (C++), without ROS";
-
+/// GaitEngine and GaitController: the controller's two faces.
+void defineEngine(py::module_& m) {
   py::class_<PyGaitEngine>(m, "GaitEngine", R"doc(
 The gait engine (Missura and Behnke 2013) with a configuration.
 
@@ -702,7 +699,10 @@ GaitController(config=None, urdf=None, robot=None, params={}, pure=False, feedba
       .def_property("max_velocity", &PyGaitController::maxVelocityList, &PyGaitController::setMaxVelocity,
                     "The speeds of V~ = 1 (x, y, phi) [m/s, m/s, rad/s]: the command mapping's and the odometry's")
       .def("reset_odometry", &PyGaitController::resetOdometry, "The odometry back to the origin");
+}
 
+/// Simulator: the simulator core.
+void defineSimulator(py::module_& m) {
   py::class_<PySimulator>(m, "Simulator", R"doc(
 The ODE simulator with compliant servos (the core of sim_node, no ROS).
 
@@ -726,7 +726,10 @@ Simulator(urdf, sim=None, servo=None, robot=None, start={}, preset=None)
       .def("reset", &PySimulator::reset, "The robot back in its start pose")
       .def_property_readonly("dt", &PySimulator::dt, "Physics step [s]")
       .def_property_readonly("joint_names", &PySimulator::jointNames, "Joint names in the simulator's order");
+}
 
+/// The command mapping and walk_probe's run (walk_run, walk_probe).
+void defineFunctions(py::module_& m) {
   m.def("normalize_command",
         [](const std::vector<double>& command, const std::vector<double>& max_velocity) {
           return list3(omni_gait::controller::normalizeCommand(command3(command), maxVelocity(max_velocity)));
@@ -773,4 +776,13 @@ lines, "trace": the --trace CSV text (trace=True, else None), "json": the --json
 (report=True, else None)}; trace and report replace --trace and --json files. ValueError with
 walk_probe's one line on bad options or files ("walk_probe: error: ...") and after `timeout` [s]
 of wall time (0: none); a Ctrl-C raises KeyboardInterrupt. The GIL is released while it runs.)doc");
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_omni_gait, m) {
+  m.doc() = "omni_gait: the gait engine, robot layer and simulator (C++), without ROS";
+  defineEngine(m);
+  defineSimulator(m);
+  defineFunctions(m);
 }
