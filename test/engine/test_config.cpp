@@ -151,6 +151,33 @@ TEST(Config, EngineRefusesInvalidSetAsAWholeAndKeepsLastValid) {
   EXPECT_THROW(GaitEngine{bad}, std::invalid_argument);
 }
 
+// The text loaders (the binding's merged configs) are the file loaders' parsers on the text:
+// the same values, the same checks, the name given in the error line.
+TEST(Config, YamlTextIsTheFile) {
+  const std::string path = OMNI_GAIT_SOURCE_DIR "/config/nimbro_op_sim.yaml";
+  std::string text, err;
+  ASSERT_TRUE(readTextFile(path, "config file", &text, &err)) << err;
+  GaitConfig from_file, from_text;
+  ArmConfig arms_file, arms_text;
+  ASSERT_TRUE(loadConfigYaml(path, &from_file, &arms_file, &err)) << err;
+  ASSERT_TRUE(loadConfigYamlText(text, "merged", &from_text, &arms_text, &err)) << err;
+  for (const ParamInfo& p : gaitParams()) EXPECT_EQ(from_file.*(p.member), from_text.*(p.member)) << p.name;
+  for (const ArmParamInfo& p : armParams()) EXPECT_EQ(arms_file.*(p.member), arms_text.*(p.member)) << p.name;
+  EXPECT_FALSE(loadConfigYamlText("C28: 0.1\n", "merged", &from_text, &arms_text, &err));
+  EXPECT_EQ(err, "config file 'merged': unknown parameter 'C28'");
+  EXPECT_FALSE(loadConfigYamlText("C1: [0.1\n", "merged", &from_text, &arms_text, &err));
+  EXPECT_EQ(err.rfind("malformed config file 'merged': ", 0), 0u) << err;
+  FeedbackConfig fb_file, fb_text;
+  const std::string fb = OMNI_GAIT_SOURCE_DIR "/config/feedback_capture.yaml";
+  ASSERT_TRUE(readTextFile(fb, "feedback config file", &text, &err)) << err;
+  ASSERT_TRUE(loadFeedbackYaml(fb, &fb_file, &err)) << err;
+  ASSERT_TRUE(loadFeedbackYamlText(text, "merged", &fb_text, &err)) << err;
+  EXPECT_EQ(fb_file.enabled, fb_text.enabled);
+  EXPECT_TRUE(fb_text.enabled);
+  EXPECT_FALSE(loadFeedbackYamlText("feedback: {bogus: 1}\n", "merged", &fb_text, &err));
+  EXPECT_EQ(err, "feedback config file 'merged': unknown parameter feedback/bogus");
+}
+
 TEST(Config, YamlLoaderErrors) {
   GaitConfig c;
   ArmConfig a;

@@ -173,6 +173,42 @@ TEST(Model, BadUrdfIsRejectedWithOneLine) {
   EXPECT_NE(e.find("only revolute"), std::string::npos) << e;
 }
 
+// loadSimConfigText and loadServoConfigText: the file loaders on YAML text, errors named so.
+TEST(Config, YamlTextIsTheFile) {
+  for (const char* rel : {"config/sim.yaml", "config/servo.yaml"}) {
+    const std::string text = readFile(sourcePath(rel));
+    std::string e;
+    if (std::string(rel) == "config/sim.yaml") {
+      SimConfig a, b;
+      ASSERT_TRUE(loadSimConfig(sourcePath(rel), &a, &e)) << e;
+      ASSERT_TRUE(loadSimConfigText(text, "merged sim", &b, &e)) << e;
+      EXPECT_EQ(a.physics_dt, b.physics_dt);
+      EXPECT_EQ(a.mu, b.mu);
+      EXPECT_EQ(a.solver, b.solver);
+      EXPECT_EQ(a.max_push_impulse, b.max_push_impulse);
+      EXPECT_EQ(a.start_positions, b.start_positions);
+    } else {
+      ServoConfig a, b;
+      ASSERT_TRUE(loadServoConfig(sourcePath(rel), &a, &e)) << e;
+      ASSERT_TRUE(loadServoConfigText(text, "merged servo", &b, &e)) << e;
+      EXPECT_EQ(a.joints, b.joints);
+      EXPECT_EQ(a.presets, b.presets);
+      EXPECT_EQ(a.roles, b.roles);
+      EXPECT_EQ(a.preset_roles, b.preset_roles);
+      EXPECT_EQ(a.preset, b.preset);
+      EXPECT_EQ(a.defaults.stall_torque, b.defaults.stall_torque);
+      EXPECT_FALSE(a.presets.empty());
+    }
+  }
+  SimConfig c;
+  std::string e;
+  EXPECT_FALSE(loadSimConfigText("bogus_key: 1\n", "merged sim", &c, &e));
+  EXPECT_EQ(e, "merged sim: unknown key 'bogus_key'");
+  ServoConfig sc;
+  EXPECT_FALSE(loadServoConfigText("default: [1\n", "merged servo", &sc, &e));
+  EXPECT_EQ(e.rfind("merged servo: ", 0), 0u) << e;
+}
+
 TEST(Config, UnknownKeysAndBadValuesAreErrors) {
   SimConfig c;
   std::string e;
