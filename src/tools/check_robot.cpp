@@ -254,11 +254,61 @@ double solveOffsets(const std::string& urdf, const rb::RobotModel& m, const std:
   return first;
 }
 
-}  // namespace
+constexpr double kZeroTolerance = 0.01;  // [rad] the zero pose's largest error counted as straight
 
-int main(int argc, char** argv) {
+/// One check: the files, what the robot layer makes of them, and the problems found, in the
+/// order they are looked at (main: names, nameMap, layer, zeroPose, haltPose, haltChecks, speeds,
+/// collisions; finish after the last or the first that stops the check).
+struct Check {
   std::string urdf_path, robot_path, gait_path;
   bool halt_only = false;
+  std::string urdf, err;
+  rb::RobotConfig rc;
+  omni_gait::GaitConfig gait;
+  omni_gait::ArmConfig arms;
+  double max_joint_speed = omni_gait::EngineOptions{}.max_joint_speed;
+  std::vector<std::string> problems;
+  bool halt_printed = false;  // --halt-pose: the YAML is out (then the problems are only warnings)
+  std::map<std::string, rb::JointPose> joints0;  // the tree at the zero pose the description gives
+  std::map<std::string, std::string> limbs;
+  rb::RobotModel model;
+  std::vector<std::string> notes;
+  std::vector<rb::CollisionShape> shapes;
+  double off_by = 0.0;
+  std::map<std::string, double> halt;
+  omni_gait::GaitOutput first{};
+  omni_gait::ValidConfig valid;
+  std::map<std::string, rb::JointPose> halt_joints;
+
+  /// Everything but the YAML of --halt-pose goes to stdout only without it.
+  void say(const std::string& s) const {
+    if (!halt_only) std::printf("%s\n", s.c_str());
+  }
+  int finish() const {
+    for (const std::string& p : problems) std::fprintf(halt_only ? stderr : stdout, "problem: %s\n", p.c_str());
+    if (!halt_only)
+      std::printf("%s\n", problems.empty() ? "no problems" : fmt("%zu problem(s)", problems.size()).c_str());
+    if (halt_only) return halt_printed ? 0 : 1;
+    return problems.empty() ? 0 : 1;
+  }
+  std::string urdfName(const std::string& c) const {
+    auto it = rc.joint_names.find(c);
+    return it == rc.joint_names.end() || it->second.empty() ? c : it->second;
+  }
+  void parseArgs(int argc, char** argv);
+  void load();
+  bool tree();
+  bool names();
+  bool nameMap();
+  void layer();
+  void zeroPose();
+  bool haltPose();
+  void haltChecks();
+  void speeds();
+  void collisions();
+};
+
+void Check::parseArgs(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--gait") {
@@ -268,7 +318,7 @@ int main(int argc, char** argv) {
       halt_only = true;
     } else if (a == "--help" || a == "-h") {
       std::printf("usage: check_robot URDF [ROBOT.yaml] [--gait GAIT.yaml] [--halt-pose]\n");
-      return 0;
+      std::exit(0);
     } else if (!a.empty() && a[0] == '-') {
       usage("unknown option '" + a + "'");
     } else if (urdf_path.empty()) {
@@ -280,49 +330,33 @@ int main(int argc, char** argv) {
     }
   }
   if (urdf_path.empty()) usage("no URDF given");
-  std::string urdf, err;
+}
+
+/// The URDF, the robot description and the gait config (a bad file: usage's line, exit 2).
+void Check::load() {
   if (!omni_gait::readTextFile(urdf_path, "URDF", &urdf, &err)) usage(err);
-  rb::RobotConfig rc;
   if (!robot_path.empty() && !rb::loadRobotConfig(robot_path, &rc, &err)) usage(err);
-  omni_gait::GaitConfig gait;
-  omni_gait::ArmConfig arms;
   if (!gait_path.empty() && !omni_gait::loadConfigYaml(gait_path, &gait, &arms, &err)) usage(err);
-  const double max_joint_speed = omni_gait::EngineOptions{}.max_joint_speed;
+}
 
-  std::vector<std::string> problems;
-  bool halt_printed = false;  // --halt-pose: the YAML is out (then the problems are only warnings)
-  // Everything but the YAML of --halt-pose goes to stdout only without it.
-  auto say = [&](const std::string& s) {
-    if (!halt_only) std::printf("%s\n", s.c_str());
-  };
-  auto finish = [&]() {
-    for (const std::string& p : problems) std::fprintf(halt_only ? stderr : stdout, "problem: %s\n", p.c_str());
-    if (!halt_only)
-      std::printf("%s\n", problems.empty() ? "no problems" : fmt("%zu problem(s)", problems.size()).c_str());
-    if (halt_only) return halt_printed ? 0 : 1;
-    return problems.empty() ? 0 : 1;
-  };
-  auto urdfName = [&](const std::string& c) {
-    auto it = rc.joint_names.find(c);
-    return it == rc.joint_names.end() || it->second.empty() ? c : it->second;
-  };
-
-  // The tree at the zero pose the description gives (offsets by the names it maps).
+/// The tree at the zero pose the description gives (offsets by the names it maps), its limbs.
+bool Check::tree() {
   std::map<std::string, double> q_desc;
   for (const auto& kv : rc.joint_offsets) q_desc[urdfName(kv.first)] = kv.second;
-  const auto joints0 = rb::jointPoses(urdf, q_desc, &err);
+  joints0 = rb::jointPoses(urdf, q_desc, &err);
   if (joints0.empty() && !err.empty()) {
     problems.push_back(urdf_path + " is " + err);
-    return finish();
+    return false;
   }
-  const std::map<std::string, std::string> limbs = findLimbs(joints0);
+  limbs = findLimbs(joints0);
   say(fmt("URDF %s%s%s", urdf_path.c_str(), robot_path.empty() ? " (no robot description: canonical names, no offsets)"
                                                                   : ", robot description ",
           robot_path.c_str()));
+  return true;
+}
 
-  // 1. The names.
-  rb::RobotModel model;
-  std::vector<std::string> notes;
+/// 1. The names: what the robot layer needs, else what to write in robot.yaml.
+bool Check::names() {
   if (!rb::parseRobot(urdf, rc, &model, &err, &notes)) {
     std::map<std::string, std::string> add;
     std::string missing;
@@ -353,36 +387,41 @@ int main(int argc, char** argv) {
                          ": map each in robot.yaml  joint_names: {<gait joint>: <URDF joint>} (no chain of six "
                          "joints turning about z, x, y, y, y, x from the trunk was found on that side to suggest one)");
     }
-    return finish();
+    return false;
   }
-  {
-    // Mapped joints that are not the ones the chains give: a wrong name map (nothing further is
-    // checked: every later figure would be of the wrong joints). Arms the chains give but the
-    // description does not map at all: a note.
-    std::map<std::string, std::string> fix, arms_to_add;
-    std::string wrong;
-    for (const auto& kv : limbs) {
-      const std::string n = urdfName(kv.first);
-      if (n == kv.second) continue;
-      if (!joints0.count(n)) {
-        arms_to_add[kv.first] = kv.second;  // an arm joint the description leaves out (legs: parsed)
-        continue;
-      }
-      fix[kv.first] = kv.second;
-      wrong += fmt("%s%s is '%s' (turns about %c)", wrong.empty() ? "" : ", ", kv.first.c_str(), n.c_str(),
-                   axisClass(joints0.at(n).axis));
-    }
-    if (!fix.empty()) {
-      problems.push_back("joint_names do not match the URDF's chains (" + wrong + "): write in robot.yaml  joint_names: " +
-                         yamlMap(fix));
-      return finish();
-    }
-    if (!arms_to_add.empty() && !model.has_arms)
-      say("note: the URDF has arms that the description does not map; joint_names: " + yamlMap(arms_to_add) +
-          " would let the gait move them");
-  }
+  return true;
+}
 
-  // 2. What the layer found.
+/// Mapped joints that are not the ones the chains give: a wrong name map (nothing further is
+/// checked: every later figure would be of the wrong joints). Arms the chains give but the
+/// description does not map at all: a note.
+bool Check::nameMap() {
+  std::map<std::string, std::string> fix, arms_to_add;
+  std::string wrong;
+  for (const auto& kv : limbs) {
+    const std::string n = urdfName(kv.first);
+    if (n == kv.second) continue;
+    if (!joints0.count(n)) {
+      arms_to_add[kv.first] = kv.second;  // an arm joint the description leaves out (legs: parsed)
+      continue;
+    }
+    fix[kv.first] = kv.second;
+    wrong += fmt("%s%s is '%s' (turns about %c)", wrong.empty() ? "" : ", ", kv.first.c_str(), n.c_str(),
+                 axisClass(joints0.at(n).axis));
+  }
+  if (!fix.empty()) {
+    problems.push_back("joint_names do not match the URDF's chains (" + wrong + "): write in robot.yaml  joint_names: " +
+                       yamlMap(fix));
+    return false;
+  }
+  if (!arms_to_add.empty() && !model.has_arms)
+    say("note: the URDF has arms that the description does not map; joint_names: " + yamlMap(arms_to_add) +
+        " would let the gait move them");
+  return true;
+}
+
+/// 2. What the layer found.
+void Check::layer() {
   say(fmt("robot '%s': %s; max_velocity x %.3g m/s, y %.3g m/s, phi %.3g rad/s%s", model.name.c_str(),
           model.has_arms ? "legs and arms" : "legs, no arms", model.max_velocity.x(), model.max_velocity.y(),
           model.max_velocity.z(), rc.has_max_velocity ? "" : " (the default)"));
@@ -406,17 +445,18 @@ int main(int argc, char** argv) {
     for (int j = 0; j < ArmJoints::kSize; ++j) row(rb::canonicalArmJoint(s, j), model.arms[s][j], model.limits.arms[s][j]);
   for (const std::string& n : notes)
     if (n.find("differ in length") == std::string::npos) say("note: " + n);
+}
 
-  // 3. The zero pose by forward kinematics, and the offsets it needs.
-  const std::vector<rb::CollisionShape> shapes = rb::collisionShapes(urdf, &err);
+/// 3. The zero pose by forward kinematics, and the offsets it needs.
+void Check::zeroPose() {
+  shapes = rb::collisionShapes(urdf, &err);
   std::map<std::string, double> q_zero = rb::zeroPose(model), q_fixed = q_zero;
   std::array<std::array<double, 6>, 2> e0{};
-  const double off_by = solveOffsets(urdf, model, shapes, &q_fixed, &e0);
+  off_by = solveOffsets(urdf, model, shapes, &q_fixed, &e0);
   for (int s = 0; s < 2; ++s)
     say(fmt("zero pose, %s leg: hip yaw %+.4f, hip roll %+.4f, thigh pitch %+.4f, knee bend %+.4f, sole pitch %+.4f, "
             "roll %+.4f rad (0: straight, sole flat)",
             kSide[s], e0[s][0], e0[s][1], e0[s][2], e0[s][3], e0[s][4], e0[s][5]));
-  constexpr double kZeroTolerance = 0.01;  // [rad]
   if (off_by > kZeroTolerance) {
     std::string what, yaml;
     for (int s = 0; s < 2; ++s)
@@ -435,11 +475,10 @@ int main(int argc, char** argv) {
                            "robot.yaml  joint_offsets: {%s}",
                            off_by, what.c_str(), yaml.c_str()));
   }
+}
 
-  // 4. The halt pose.
-  std::map<std::string, double> halt;
-  omni_gait::GaitOutput first{};
-  omni_gait::ValidConfig valid;
+/// 4. The halt pose (the engine on this robot; --halt-pose: its YAML, then the check ends).
+bool Check::haltPose() {
   try {
     const omni_gait::EngineOptions opt = rb::engineOptions(model, arms, max_joint_speed);
     halt = rb::haltPose(model, gait, arms, max_joint_speed);
@@ -449,7 +488,7 @@ int main(int argc, char** argv) {
     if (!omni_gait::ValidConfig::make(gait, opt, &valid, &ce)) throw std::invalid_argument(ce.message);
   } catch (const std::invalid_argument& e) {
     problems.push_back(std::string("the engine refuses the gait on this robot: ") + e.what());
-    return finish();
+    return false;
   }
   if (halt_only) {
     std::printf("# the halt pose of %s on %s: URDF angles [rad] by URDF joint name (check_robot --halt-pose)\n",
@@ -464,10 +503,15 @@ int main(int argc, char** argv) {
                 model.max_velocity.y(), model.max_velocity.z(),
                 rc.has_max_velocity ? "the robot description's" : "the default (robot.yaml gives none)");
     halt_printed = true;
-    return finish();
+    return false;
   }
+  return true;
+}
+
+/// 4. The halt pose's soles and joint limits.
+void Check::haltChecks() {
   const auto halt_links = rb::linkPoses(urdf, halt, &err);
-  const auto halt_joints = rb::jointPoses(urdf, halt, &err);
+  halt_joints = rb::jointPoses(urdf, halt, &err);
   say(fmt("halt pose of %s (sole centre from the hip pitch joint, trunk frame [m]; sole against the trunk [rad]):",
           gait_path.empty() ? "Table I (no --gait)" : gait_path.c_str()));
   for (int s = 0; s < 2; ++s) {
@@ -503,8 +547,10 @@ int main(int argc, char** argv) {
       problems.push_back("the halt pose is outside the URDF's joint limits (" + outside +
                          "): check joint_offsets and the limits in the URDF");
   }
+}
 
-  // 5. Joint speeds at full gait velocity against the URDF's limits.
+/// 5. Joint speeds at full gait velocity against the URDF's limits.
+void Check::speeds() {
   say(fmt("leg joint speeds of steady walking at full gait velocity (%s) [rad/s]:",
           gait_path.empty() ? "Table I; give --gait for your set" : gait_path.c_str()));
   std::string fast;
@@ -527,8 +573,10 @@ int main(int argc, char** argv) {
                        fmt(" rad/s): the engine plays it %.3gx as fast; lower the step frequency C25 (C26, C27) or the "
                            "step sizes in the gait, or raise <limit velocity> in the URDF if the servos are faster",
                            valid.timeScale().factor));
+}
 
-  // 6. Lengths and collisions.
+/// 6. Lengths and collisions.
+void Check::collisions() {
   const omni_gait::LegGeometry& gr = model.side_geometry[0];
   const omni_gait::LegGeometry& gl = model.side_geometry[1];
   if (std::fabs(gr.thigh - gl.thigh) > 1e-4 || std::fabs(gr.shank - gl.shank) > 1e-4)
@@ -567,5 +615,20 @@ int main(int argc, char** argv) {
       problems.push_back("the " + std::string(kSide[s]) + " foot '" + foot +
                          "' has no collision shape: add a <collision> box for its sole to that link in the URDF");
   }
-  return finish();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Check c;
+  c.parseArgs(argc, argv);
+  c.load();
+  if (!c.tree() || !c.names() || !c.nameMap()) return c.finish();
+  c.layer();
+  c.zeroPose();
+  if (!c.haltPose()) return c.finish();
+  c.haltChecks();
+  c.speeds();
+  c.collisions();
+  return c.finish();
 }
