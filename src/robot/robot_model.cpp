@@ -184,9 +184,173 @@ bool isCanonicalJoint(const std::string& name) {
   return false;
 }
 
+namespace {
+
+constexpr const char* kGaitJoints =
+    "(expected left_/right_ + hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll, shoulder_pitch, "
+    "shoulder_roll, elbow)";
+
+/// parseRobot's steps on a parsed URDF: the description's names and offsets, the leg and arm
+/// joints, the legs' geometry (each false with `*error`).
+struct RobotParser {
+  const RobotConfig& config;
+  const urdf::ModelInterface& model;
+  std::string* error;
+  std::vector<std::string>* notes;
+  std::map<std::string, double> zero_pose;  // the gait's zero pose by URDF name (the others at 0)
+  std::set<std::string> used;
+
+  std::string urdfName(const std::string& canonical) const {
+    auto it = config.joint_names.find(canonical);
+    return it == config.joint_names.end() || it->second.empty() ? canonical : it->second;
+  }
+  double angle(const std::string& urdf_name) const {
+    auto it = zero_pose.find(urdf_name);
+    return it == zero_pose.end() ? 0.0 : it->second;
+  }
+  double offsetOf(const std::string& canonical) const {
+    auto it = config.joint_offsets.find(canonical);
+    return it == config.joint_offsets.end() ? 0.0 : it->second;
+  }
+  Eigen::Isometry3d inRoot(const urdf::Joint& j) const {
+    return jointInRoot(model, j, [this](const std::string& n) { return angle(n); });
+  }
+
+  /// The name map's keys are the gait's joints; the gait's zero pose: every mapped joint at its offset.
+  bool zeroPose() {
+    for (const auto& kv : config.joint_names) {
+      if (!isCanonicalJoint(kv.first)) {
+        *error = "joint_names/" + kv.first + " is not a joint of the gait " + kGaitJoints;
+        return false;
+      }
+    }
+    for (const auto& kv : config.joint_offsets) {
+      if (!isCanonicalJoint(kv.first)) {
+        *error = "joint_offsets/" + kv.first + " is not a joint of the gait " + kGaitJoints;
+        return false;
+      }
+      if (!std::isfinite(kv.second) || std::fabs(kv.second) > 2.0 * M_PI) {
+        std::ostringstream m;
+        m << "joint_offsets/" << kv.first << ": " << kv.second << " rad is out of range, allowed [-2 pi, 2 pi]";
+        *error = m.str();
+        return false;
+      }
+      zero_pose[urdfName(kv.first)] = kv.second;
+    }
+    return true;
+  }
+
+  bool legs(RobotModel* r) {
+    std::vector<std::string> missing;
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < LegJoints::kSize; ++j) {
+        const std::string canonical = canonicalLegJoint(s, j);
+        const std::string name = urdfName(canonical);
+        urdf::JointConstSharedPtr uj = model.getJoint(name);
+        if (!uj) {
+          missing.push_back(name == canonical ? name : name + " (" + canonical + ")");
+          continue;
+        }
+        if (!used.insert(name).second) {
+          *error = "joint '" + name + "' is mapped to two joints of the gait";
+          return false;
+        }
+        if (!readJoint(*uj, inRoot(*uj), offsetOf(canonical), canonical, kLegAxes[j], &r->legs[s][j],
+                       &r->limits.legs[s][j], error, notes))
+          return false;
+      }
+    }
+    if (!missing.empty()) {
+      std::string list;
+      for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
+      *error = "URDF '" + r->name + "' lacks leg joint" + (missing.size() > 1 ? "s " : " ") + list +
+               " (map other names with joint_names/<joint> in the robot description, or ~joint_names/<joint>)";
+      return false;
+    }
+    return true;
+  }
+
+  bool arms(RobotModel* r) {
+    int arm_count = 0;
+    std::vector<std::string> arm_missing;
+    for (int s = 0; s < 2; ++s) {
+      for (int j = 0; j < ArmJoints::kSize; ++j) {
+        const std::string canonical = canonicalArmJoint(s, j);
+        const std::string name = urdfName(canonical);
+        urdf::JointConstSharedPtr uj = model.getJoint(name);
+        if (!uj) {
+          if (config.joint_names.count(canonical)) {
+            *error = "joint_names/" + canonical + " maps to '" + name + "', which the URDF lacks";
+            return false;
+          }
+          r->arms[s][j].name = name;
+          arm_missing.push_back(name);
+          continue;
+        }
+        if (!used.insert(name).second) {
+          *error = "joint '" + name + "' is mapped to two joints of the gait";
+          return false;
+        }
+        if (!readJoint(*uj, inRoot(*uj), offsetOf(canonical), canonical, kArmAxes[j], &r->arms[s][j],
+                       &r->limits.arms[s][j], error, notes))
+          return false;
+        ++arm_count;
+      }
+    }
+    r->has_arms = arm_count > 0;
+    if (r->has_arms && !arm_missing.empty()) {
+      std::string list;
+      for (const std::string& m : arm_missing) list += (list.empty() ? "" : ", ") + m;
+      notes->push_back("URDF lacks arm joint(s) " + list + "; publishing the others");
+    }
+    return true;
+  }
+
+  /// Geometry of leg s: joint origins at zero configuration, along the chain of the leg.
+  bool legGeometry(const RobotModel& r, int s, LegGeometry* geo) {
+    const auto hip = model.getJoint(r.legs[s][2].name);
+    const auto knee = model.getJoint(r.legs[s][3].name);
+    const auto ankle = model.getJoint(r.legs[s][4].name);
+    if (!isAbove(model, hip->name, *knee) || !isAbove(model, knee->name, *ankle)) {
+      *error = std::string("URDF joints ") + hip->name + ", " + knee->name + ", " + ankle->name +
+               " are not one chain from hip to ankle (hip pitch above knee above ankle pitch)";
+      return false;
+    }
+    for (int j = 0; j + 1 < LegJoints::kSize; ++j) {
+      const auto a = model.getJoint(r.legs[s][j].name);
+      const auto b = model.getJoint(r.legs[s][j + 1].name);
+      if (!isAbove(model, a->name, *b)) {
+        notes->push_back("URDF joint '" + b->name + "' is not below '" + a->name +
+                         "'; the Leg Interface assumes the order hip yaw, hip roll, hip pitch, "
+                         "knee, ankle pitch, ankle roll");
+      }
+    }
+    // Lengths in the hip-pitch plane: the distances between the parallel pitch axes (a sideways
+    // knee offset along the axis is no part of the leg's length in the Leg Interface).
+    const Eigen::Isometry3d fh = inRoot(*hip);
+    const Eigen::Vector3d ph = fh.translation();
+    const Eigen::Vector3d pk = inRoot(*knee).translation();
+    const Eigen::Vector3d pa = inRoot(*ankle).translation();
+    const Eigen::Vector3d n = (fh.linear() * Eigen::Vector3d(hip->axis.x, hip->axis.y, hip->axis.z)).normalized();
+    const Eigen::Vector3d thigh = (pk - ph) - (pk - ph).dot(n) * n, shank = (pa - pk) - (pa - pk).dot(n) * n;
+    geo->thigh = thigh.norm();
+    geo->shank = shank.norm();
+    if (!(geo->thigh > 1e-6) || !(geo->shank > 1e-6)) {
+      std::ostringstream m;
+      m << "URDF leg " << sideName(s) << " has thigh " << geo->thigh << " m and shank "
+        << geo->shank << " m; both must be above 0 (hip pitch, knee and ankle pitch joint "
+        << "origins must differ)";
+      *error = m.str();
+      return false;
+    }
+    return true;
+  }
+};
+
+}  // namespace
+
 bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotModel* out,
                 std::string* error, std::vector<std::string>* notes) {
-  const JointNameMap& names = config.joint_names;
   std::vector<std::string> local_notes;
   if (!notes) notes = &local_notes;
   if (urdf_xml.find_first_not_of(" \t\r\n") == std::string::npos) {
@@ -202,146 +366,13 @@ bool parseRobot(const std::string& urdf_xml, const RobotConfig& config, RobotMod
              (parse_error.empty() ? std::string("urdfdom could not parse it") : parse_error);
     return false;
   }
-  for (const auto& kv : names) {
-    if (!isCanonicalJoint(kv.first)) {
-      *error = "joint_names/" + kv.first + " is not a joint of the gait (expected left_/right_ + "
-               "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll, shoulder_pitch, "
-               "shoulder_roll, elbow)";
-      return false;
-    }
-  }
-  auto urdfName = [&](const std::string& canonical) {
-    auto it = names.find(canonical);
-    return it == names.end() || it->second.empty() ? canonical : it->second;
-  };
-  // The gait's zero pose: every mapped joint at its offset (by URDF name), the others at 0.
-  std::map<std::string, double> zero_pose;
-  for (const auto& kv : config.joint_offsets) {
-    if (!isCanonicalJoint(kv.first)) {
-      *error = "joint_offsets/" + kv.first + " is not a joint of the gait (expected left_/right_ + "
-               "hip_yaw, hip_roll, hip_pitch, knee, ankle_pitch, ankle_roll, shoulder_pitch, "
-               "shoulder_roll, elbow)";
-      return false;
-    }
-    if (!std::isfinite(kv.second) || std::fabs(kv.second) > 2.0 * M_PI) {
-      std::ostringstream m;
-      m << "joint_offsets/" << kv.first << ": " << kv.second << " rad is out of range, allowed [-2 pi, 2 pi]";
-      *error = m.str();
-      return false;
-    }
-    zero_pose[urdfName(kv.first)] = kv.second;
-  }
-  auto angle = [&](const std::string& urdf_name) {
-    auto it = zero_pose.find(urdf_name);
-    return it == zero_pose.end() ? 0.0 : it->second;
-  };
-  auto offsetOf = [&](const std::string& canonical) {
-    auto it = config.joint_offsets.find(canonical);
-    return it == config.joint_offsets.end() ? 0.0 : it->second;
-  };
-
+  RobotParser parser{config, *model, error, notes, {}, {}};
   RobotModel r;
   r.name = model->getName();
-  std::vector<std::string> missing;
-  std::set<std::string> used;
-  for (int s = 0; s < 2; ++s) {
-    for (int j = 0; j < LegJoints::kSize; ++j) {
-      const std::string canonical = canonicalLegJoint(s, j);
-      const std::string name = urdfName(canonical);
-      urdf::JointConstSharedPtr uj = model->getJoint(name);
-      if (!uj) {
-        missing.push_back(name == canonical ? name : name + " (" + canonical + ")");
-        continue;
-      }
-      if (!used.insert(name).second) {
-        *error = "joint '" + name + "' is mapped to two joints of the gait";
-        return false;
-      }
-      if (!readJoint(*uj, jointInRoot(*model, *uj, angle), offsetOf(canonical), canonical, kLegAxes[j],
-                     &r.legs[s][j], &r.limits.legs[s][j], error, notes))
-        return false;
-    }
-  }
-  if (!missing.empty()) {
-    std::string list;
-    for (const std::string& m : missing) list += (list.empty() ? "" : ", ") + m;
-    *error = "URDF '" + r.name + "' lacks leg joint" + (missing.size() > 1 ? "s " : " ") + list +
-             " (map other names with joint_names/<joint> in the robot description, or ~joint_names/<joint>)";
-    return false;
-  }
-
-  int arm_count = 0;
-  std::vector<std::string> arm_missing;
-  for (int s = 0; s < 2; ++s) {
-    for (int j = 0; j < ArmJoints::kSize; ++j) {
-      const std::string canonical = canonicalArmJoint(s, j);
-      const std::string name = urdfName(canonical);
-      urdf::JointConstSharedPtr uj = model->getJoint(name);
-      if (!uj) {
-        if (names.count(canonical)) {
-          *error = "joint_names/" + canonical + " maps to '" + name + "', which the URDF lacks";
-          return false;
-        }
-        r.arms[s][j].name = name;
-        arm_missing.push_back(name);
-        continue;
-      }
-      if (!used.insert(name).second) {
-        *error = "joint '" + name + "' is mapped to two joints of the gait";
-        return false;
-      }
-      if (!readJoint(*uj, jointInRoot(*model, *uj, angle), offsetOf(canonical), canonical, kArmAxes[j],
-                     &r.arms[s][j], &r.limits.arms[s][j], error, notes))
-        return false;
-      ++arm_count;
-    }
-  }
-  r.has_arms = arm_count > 0;
-  if (r.has_arms && !arm_missing.empty()) {
-    std::string list;
-    for (const std::string& m : arm_missing) list += (list.empty() ? "" : ", ") + m;
-    notes->push_back("URDF lacks arm joint(s) " + list + "; publishing the others");
-  }
-
-  // Geometry: joint origins at zero configuration, along the chain of each leg.
   std::array<LegGeometry, 2> geo{};
-  for (int s = 0; s < 2; ++s) {
-    const auto hip = model->getJoint(r.legs[s][2].name);
-    const auto knee = model->getJoint(r.legs[s][3].name);
-    const auto ankle = model->getJoint(r.legs[s][4].name);
-    if (!isAbove(*model, hip->name, *knee) || !isAbove(*model, knee->name, *ankle)) {
-      *error = std::string("URDF joints ") + hip->name + ", " + knee->name + ", " + ankle->name +
-               " are not one chain from hip to ankle (hip pitch above knee above ankle pitch)";
-      return false;
-    }
-    for (int j = 0; j + 1 < LegJoints::kSize; ++j) {
-      const auto a = model->getJoint(r.legs[s][j].name);
-      const auto b = model->getJoint(r.legs[s][j + 1].name);
-      if (!isAbove(*model, a->name, *b)) {
-        notes->push_back("URDF joint '" + b->name + "' is not below '" + a->name +
-                         "'; the Leg Interface assumes the order hip yaw, hip roll, hip pitch, "
-                         "knee, ankle pitch, ankle roll");
-      }
-    }
-    // Lengths in the hip-pitch plane: the distances between the parallel pitch axes (a sideways
-    // knee offset along the axis is no part of the leg's length in the Leg Interface).
-    const Eigen::Isometry3d fh = jointInRoot(*model, *hip, angle);
-    const Eigen::Vector3d ph = fh.translation();
-    const Eigen::Vector3d pk = jointInRoot(*model, *knee, angle).translation();
-    const Eigen::Vector3d pa = jointInRoot(*model, *ankle, angle).translation();
-    const Eigen::Vector3d n = (fh.linear() * Eigen::Vector3d(hip->axis.x, hip->axis.y, hip->axis.z)).normalized();
-    const Eigen::Vector3d thigh = (pk - ph) - (pk - ph).dot(n) * n, shank = (pa - pk) - (pa - pk).dot(n) * n;
-    geo[s].thigh = thigh.norm();
-    geo[s].shank = shank.norm();
-    if (!(geo[s].thigh > 1e-6) || !(geo[s].shank > 1e-6)) {
-      std::ostringstream m;
-      m << "URDF leg " << sideName(s) << " has thigh " << geo[s].thigh << " m and shank "
-        << geo[s].shank << " m; both must be above 0 (hip pitch, knee and ankle pitch joint "
-        << "origins must differ)";
-      *error = m.str();
-      return false;
-    }
-  }
+  if (!parser.zeroPose() || !parser.legs(&r) || !parser.arms(&r) || !parser.legGeometry(r, 0, &geo[0]) ||
+      !parser.legGeometry(r, 1, &geo[1]))
+    return false;
   const double dt = std::fabs(geo[0].thigh - geo[1].thigh), ds = std::fabs(geo[0].shank - geo[1].shank);
   if (dt > 1e-4 || ds > 1e-4) {
     std::ostringstream m;

@@ -58,6 +58,159 @@ double PhysicsModel::totalMass() const {
   return m;
 }
 
+namespace {
+
+/// The link's inertial: mass, centre of mass and inertia in the link's frame.
+void readInertial(const urdf::Link& l, Link* link) {
+  if (!l.inertial) return;
+  const auto& in = *l.inertial;
+  const Eigen::Isometry3d T = toIso(in.origin);
+  link->mass = in.mass;
+  link->com = T.translation();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  link->inertia = T.linear() * I * T.linear().transpose();
+}
+
+/// The joint above link `self`: a revolute or continuous one into m->joints (`*movable`), a fixed
+/// one nothing; another type or a zero axis: the error.
+std::string readParentJoint(const urdf::Joint& j, int self, Link* link, PhysicsModel* m, bool* movable) {
+  link->origin = toIso(j.parent_to_joint_origin_transform);
+  if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
+    *movable = true;
+    Joint jj;
+    jj.name = j.name;
+    jj.child_link = self;
+    jj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
+    if (jj.axis.norm() < 1e-9) return "joint " + j.name + " has a zero axis";
+    jj.axis.normalize();
+    if (j.type == urdf::Joint::REVOLUTE && j.limits) {
+      jj.lower = j.limits->lower;
+      jj.upper = j.limits->upper;
+    }
+    if (j.limits) {
+      jj.effort = j.limits->effort;
+      jj.velocity = j.limits->velocity;
+    }
+    link->joint = static_cast<int>(m->joints.size());
+    m->joints.push_back(jj);
+  } else if (j.type != urdf::Joint::FIXED) {
+    return "joint " + j.name + ": only revolute, continuous and fixed joints are supported";
+  }
+  return "";
+}
+
+/// The link's collisions into its body. Meshes: a link's boxes, spheres and cylinders are used and
+/// its meshes ignored; a link that collides only as meshes collides as their bounding boxes (ODE's
+/// trimesh collisions are not used here); one that cannot be read: the error.
+std::string readShapes(const urdf::Link& l, const Link& link, const std::string& urdf_dir, PhysicsModel* m) {
+  bool primitive = false;
+  for (const auto& c : l.collision_array) {
+    if (!c || !c->geometry) continue;
+    const int t = c->geometry->type;
+    primitive |= t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER;
+  }
+  for (const auto& c : l.collision_array) {
+    if (!c || !c->geometry) continue;
+    const auto& g = c->geometry;
+    Shape s;
+    s.pose = link.in_body * toIso(c->origin);
+    if (g->type == urdf::Geometry::BOX) {
+      const auto& bx = static_cast<const urdf::Box&>(*g);
+      s.type = Shape::kBox;
+      s.dims = Eigen::Vector3d(bx.dim.x, bx.dim.y, bx.dim.z);
+    } else if (g->type == urdf::Geometry::SPHERE) {
+      s.type = Shape::kSphere;
+      s.dims.x() = static_cast<const urdf::Sphere&>(*g).radius;
+    } else if (g->type == urdf::Geometry::CYLINDER) {
+      const auto& cy = static_cast<const urdf::Cylinder&>(*g);
+      s.type = Shape::kCylinder;
+      s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
+    } else if (primitive) {
+      continue;  // a mesh beside the link's primitives
+    } else {
+      std::string name = "(not a mesh)", why = "urdfdom gives no mesh for it";
+      MeshBox box;
+      bool ok = false;
+      if (g->type == urdf::Geometry::MESH) {
+        const auto& me = static_cast<const urdf::Mesh&>(*g);
+        name = me.filename;
+        ok = meshBounds(me.filename, Eigen::Vector3d(me.scale.x, me.scale.y, me.scale.z), urdf_dir, &box, &why);
+      }
+      if (!ok)
+        return "link " + l.name + " collides only as a mesh, and its mesh " + name + " cannot be read: " + why + "; " +
+               kMeshOnlyAdvice;
+      s.type = Shape::kBox;
+      s.dims = box.size();
+      s.pose.translate(box.centre());  // the box's centre in the collision's frame
+      m->notes.push_back("link " + l.name + ": " + meshBoxText(name, box));
+    }
+    m->bodies[link.body].shapes.push_back(s);
+  }
+  return "";
+}
+
+/// Link l and the links below it, depth-first (parents stored before their children); the first
+/// error into `*err` ends it.
+void visitLink(const urdf::LinkConstSharedPtr& l, int parent, const std::string& urdf_dir, PhysicsModel* m,
+               std::string* err) {
+  if (!err->empty()) return;
+  Link link;
+  link.name = l->name;
+  link.parent = parent;
+  readInertial(*l, &link);
+  const int self = static_cast<int>(m->links.size());
+  bool movable = false;
+  if (parent >= 0) {
+    *err = readParentJoint(*l->parent_joint, self, &link, m, &movable);
+    if (!err->empty()) return;
+  }
+  if (parent < 0 || movable) {
+    Body b;
+    b.name = l->name;
+    b.root_link = self;
+    link.body = static_cast<int>(m->bodies.size());
+    m->bodies.push_back(b);
+  } else {
+    link.body = m->links[parent].body;
+    link.in_body = m->links[parent].in_body * link.origin;
+  }
+  *err = readShapes(*l, link, urdf_dir, m);
+  if (!err->empty()) return;
+  m->links.push_back(link);
+  for (const auto& c : l->child_links) visitLink(c, self, urdf_dir, m, err);
+}
+
+/// The links' masses lumped into their bodies (parallel axis theorem); a body without mass or
+/// with an inertia that is not positive definite: the error.
+std::string lumpMasses(PhysicsModel* m) {
+  for (auto& b : m->bodies) {
+    double mass = 0.0;
+    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
+    for (const auto& l : m->links) {
+      if (m->bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      mass += l.mass;
+      mc += l.mass * (l.in_body * l.com);
+    }
+    if (!(mass > 0.0)) return "link " + b.name + " (a body of its own) has no mass";
+    b.mass = mass;
+    b.com = mc / mass;
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+    for (const auto& l : m->links) {
+      if (m->bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
+      const Eigen::Matrix3d R = l.in_body.linear();
+      const Eigen::Vector3d d = l.in_body * l.com - b.com;
+      I += R * l.inertia * R.transpose() + l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+    }
+    b.inertia = I;
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
+    if (!(es.eigenvalues().minCoeff() > 0.0)) return "link " + b.name + ": inertia tensor is not positive definite";
+  }
+  return "";
+}
+
+}  // namespace
+
 bool PhysicsModel::fromUrdf(const std::string& xml, PhysicsModel* out, std::string* error, const std::string& urdf_dir) {
   if (xml.find("<robot") == std::string::npos) {
     *error = "robot_description is not a URDF (no <robot> element)";
@@ -72,147 +225,11 @@ bool PhysicsModel::fromUrdf(const std::string& xml, PhysicsModel* out, std::stri
   }
   PhysicsModel m;
   std::string err;
-  // Depth-first from the root: parents are stored before their children.
-  std::function<void(const urdf::LinkConstSharedPtr&, int)> visit =
-      [&](const urdf::LinkConstSharedPtr& l, int parent) {
-        if (!err.empty()) return;
-        Link link;
-        link.name = l->name;
-        link.parent = parent;
-        if (l->inertial) {
-          const auto& in = *l->inertial;
-          const Eigen::Isometry3d T = toIso(in.origin);
-          link.mass = in.mass;
-          link.com = T.translation();
-          Eigen::Matrix3d I;
-          I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-          link.inertia = T.linear() * I * T.linear().transpose();
-        }
-        const int self = static_cast<int>(m.links.size());
-        bool movable = false;
-        if (parent >= 0) {
-          const auto& j = *l->parent_joint;
-          link.origin = toIso(j.parent_to_joint_origin_transform);
-          if (j.type == urdf::Joint::REVOLUTE || j.type == urdf::Joint::CONTINUOUS) {
-            movable = true;
-            Joint jj;
-            jj.name = j.name;
-            jj.child_link = self;
-            jj.axis = Eigen::Vector3d(j.axis.x, j.axis.y, j.axis.z);
-            if (jj.axis.norm() < 1e-9) {
-              err = "joint " + j.name + " has a zero axis";
-              return;
-            }
-            jj.axis.normalize();
-            if (j.type == urdf::Joint::REVOLUTE && j.limits) {
-              jj.lower = j.limits->lower;
-              jj.upper = j.limits->upper;
-            }
-            if (j.limits) {
-              jj.effort = j.limits->effort;
-              jj.velocity = j.limits->velocity;
-            }
-            link.joint = static_cast<int>(m.joints.size());
-            m.joints.push_back(jj);
-          } else if (j.type != urdf::Joint::FIXED) {
-            err = "joint " + j.name + ": only revolute, continuous and fixed joints are supported";
-            return;
-          }
-        }
-        if (parent < 0 || movable) {
-          Body b;
-          b.name = l->name;
-          b.root_link = self;
-          link.body = static_cast<int>(m.bodies.size());
-          m.bodies.push_back(b);
-        } else {
-          link.body = m.links[parent].body;
-          link.in_body = m.links[parent].in_body * link.origin;
-        }
-        // Meshes: a link's boxes, spheres and cylinders are used and its meshes ignored; a link
-        // that collides only as meshes collides as their bounding boxes (ODE's trimesh collisions
-        // are not used here).
-        bool primitive = false;
-        for (const auto& c : l->collision_array) {
-          if (!c || !c->geometry) continue;
-          const int t = c->geometry->type;
-          primitive |= t == urdf::Geometry::BOX || t == urdf::Geometry::SPHERE || t == urdf::Geometry::CYLINDER;
-        }
-        for (const auto& c : l->collision_array) {
-          if (!c || !c->geometry) continue;
-          const auto& g = c->geometry;
-          Shape s;
-          s.pose = link.in_body * toIso(c->origin);
-          if (g->type == urdf::Geometry::BOX) {
-            const auto& bx = static_cast<const urdf::Box&>(*g);
-            s.type = Shape::kBox;
-            s.dims = Eigen::Vector3d(bx.dim.x, bx.dim.y, bx.dim.z);
-          } else if (g->type == urdf::Geometry::SPHERE) {
-            s.type = Shape::kSphere;
-            s.dims.x() = static_cast<const urdf::Sphere&>(*g).radius;
-          } else if (g->type == urdf::Geometry::CYLINDER) {
-            const auto& cy = static_cast<const urdf::Cylinder&>(*g);
-            s.type = Shape::kCylinder;
-            s.dims = Eigen::Vector3d(cy.radius, cy.length, 0);
-          } else if (primitive) {
-            continue;  // a mesh beside the link's primitives
-          } else {
-            std::string name = "(not a mesh)", why = "urdfdom gives no mesh for it";
-            MeshBox box;
-            bool ok = false;
-            if (g->type == urdf::Geometry::MESH) {
-              const auto& me = static_cast<const urdf::Mesh&>(*g);
-              name = me.filename;
-              ok = meshBounds(me.filename, Eigen::Vector3d(me.scale.x, me.scale.y, me.scale.z), urdf_dir, &box, &why);
-            }
-            if (!ok) {
-              err = "link " + l->name + " collides only as a mesh, and its mesh " + name + " cannot be read: " + why +
-                    "; " + kMeshOnlyAdvice;
-              return;
-            }
-            s.type = Shape::kBox;
-            s.dims = box.size();
-            s.pose.translate(box.centre());  // the box's centre in the collision's frame
-            m.notes.push_back("link " + l->name + ": " + meshBoxText(name, box));
-          }
-          m.bodies[link.body].shapes.push_back(s);
-        }
-        m.links.push_back(link);
-        for (const auto& c : l->child_links) visit(c, self);
-      };
-  visit(model->getRoot(), -1);
+  visitLink(model->getRoot(), -1, urdf_dir, &m, &err);
+  if (err.empty()) err = lumpMasses(&m);
   if (!err.empty()) {
     *error = err;
     return false;
-  }
-  // Lump the links' masses into their bodies (parallel axis theorem).
-  for (auto& b : m.bodies) {
-    double mass = 0.0;
-    Eigen::Vector3d mc = Eigen::Vector3d::Zero();
-    for (const auto& l : m.links) {
-      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
-      mass += l.mass;
-      mc += l.mass * (l.in_body * l.com);
-    }
-    if (!(mass > 0.0)) {
-      *error = "link " + b.name + " (a body of its own) has no mass";
-      return false;
-    }
-    b.mass = mass;
-    b.com = mc / mass;
-    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
-    for (const auto& l : m.links) {
-      if (m.bodies[l.body].root_link != b.root_link || l.mass <= 0.0) continue;
-      const Eigen::Matrix3d R = l.in_body.linear();
-      const Eigen::Vector3d d = l.in_body * l.com - b.com;
-      I += R * l.inertia * R.transpose() + l.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-    }
-    b.inertia = I;
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(I);
-    if (!(es.eigenvalues().minCoeff() > 0.0)) {
-      *error = "link " + b.name + ": inertia tensor is not positive definite";
-      return false;
-    }
   }
   for (auto& j : m.joints) {
     j.child_body = m.links[j.child_link].body;
