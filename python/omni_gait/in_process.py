@@ -37,8 +37,13 @@ def keep_files(run, res, s, robot, configs):
     servo_path, gait_path, sim_path = paths
     with open(os.path.join(tmp, 'command.txt'), 'w') as f:
         f.write(' '.join(['walk_probe'] + probe_arguments(s, gait_path, servo_path, sim_path, robot)) + '\n')
+    # The description with the kept files in place of the texts: walk_run(json.load(...)) runs it again.
+    files = {k: v for k, v in run.items() if not k.endswith('_text')}
+    files.update(config=gait_path, servo=servo_path, sim=sim_path)
+    if 'feedback' in files:
+        files['feedback'] = gait_path
     with open(os.path.join(tmp, 'run.json'), 'w') as f:
-        json.dump({k: v for k, v in run.items() if not k.endswith('_text')}, f, indent=1)
+        json.dump(files, f, indent=1)
     for name, key in (('trace.csv', 'csv'), ('probe.json', 'json')):
         with open(os.path.join(tmp, name), 'w') as f:
             f.write(res[key])
