@@ -8,6 +8,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra)
 
+# A sanitizer build of the tests (scripts/sanitize.sh, its own build folder): every target of the
+# package compiled and linked with -fsanitize=<list>, e.g. address,undefined or thread. Empty: none.
+set(OMNI_GAIT_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined or thread (scripts/sanitize.sh)")
+if(OMNI_GAIT_SANITIZE)
+  add_compile_options(-fsanitize=${OMNI_GAIT_SANITIZE} -fno-omit-frame-pointer)
+  if(OMNI_GAIT_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)  # the first report ends the program
+  endif()
+  add_link_options(-fsanitize=${OMNI_GAIT_SANITIZE})
+endif()
+
 option(OMNI_GAIT_ENGINE_ONLY "Plain CMake: only the header-only engine (omni_gait::engine), even with catkin" OFF)
 option(OMNI_GAIT_BUILD_SIM "Build the ODE simulator and the tools on it (catkin only)" ON)
 option(OMNI_GAIT_BUILD_NODE "Build the gait node (catkin only)" ON)
