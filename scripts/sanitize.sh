@@ -61,7 +61,8 @@ failed=0
 build() {
   local variant=$1 sanitizers=$2
   shift 2
-  local log=$ws/sanitize/$variant/build/output.log t0=$(date +%s) status=0
+  local log=$ws/sanitize/$variant/build/output.log t0 status=0
+  t0=$(date +%s)
   mkdir -p "$ws/sanitize/$variant/build"
   echo "sanitize: building $variant (-fsanitize=$sanitizers): $* (log: $log)" >&2
   # Its own build and devel space; nothing of the main build's devel space on the prefix path.
@@ -132,7 +133,8 @@ EOF
 run() {
   local variant=$1 run=$2
   shift 2
-  local dir=$ws/sanitize/$variant/$run t0=$(date +%s) status=0
+  local dir=$ws/sanitize/$variant/$run t0 status=0
+  t0=$(date +%s)
   rm -rf "$dir"
   mkdir -p "$dir"
   (
