@@ -21,7 +21,10 @@
 # processes wrote a sanitizer report. The reports: $ws/sanitize/<variant>/<run>/report.<pid>.
 # Suppressions (each with its reason): test/sanitizers/lsan.supp, test/sanitizers/tsan.supp.
 #   bash scripts/sanitize.sh [asan] [tsan] [-- gtest arguments]   (default: asan tsan)
-#   OMNI_GAIT_WS   the workspace (default: scripts/common.sh's), built by scripts/setup.sh first
+#   OMNI_GAIT_WS          the workspace (default: scripts/common.sh's), built by scripts/setup.sh first
+#   OMNI_GAIT_CMAKE_ARGS  as for scripts/setup.sh (kept in the builds' caches, as there); the runs
+#                         whose targets a configuration lacks (-DOMNI_GAIT_BUILD_SIM=OFF) are left out
+#   OMNI_GAIT_{ASAN,LSAN,UBSAN,TSAN}_OPTIONS  appended to the sanitizers' options below
 # Exit status 0 only when every run passed.
 set -euo pipefail
 # shellcheck source=scripts/common.sh
@@ -57,21 +60,33 @@ fi
 mkdir -p "$results"
 failed=0
 
-# build VARIANT SANITIZERS TARGET...: configures (when needed) and builds TARGETs in $ws/build_VARIANT.
+# build VARIANT SANITIZERS TARGET...: configures (when needed) $ws/build_VARIANT and builds those
+# TARGETs that the configuration has (OMNI_GAIT_CMAKE_ARGS as for the main build, e.g.
+# -DOMNI_GAIT_BUILD_SIM=OFF), which become $built.
+built=()
 build() {
   local variant=$1 sanitizers=$2
   shift 2
-  local log=$ws/sanitize/$variant/build/output.log t0 status=0
+  local log=$ws/sanitize/$variant/build/output.log t0 status=0 t
   t0=$(date +%s)
   mkdir -p "$ws/sanitize/$variant/build"
-  echo "sanitize: building $variant (-fsanitize=$sanitizers): $* (log: $log)" >&2
   # Its own build and devel space; nothing of the main build's devel space on the prefix path.
-  (cd "$ws" && env -u CMAKE_PREFIX_PATH -u ROS_PACKAGE_PATH catkin_make --source "$ws/src" \
-      --build "$ws/build_$variant" -DCATKIN_DEVEL_PREFIX="$ws/devel_$variant" \
-      -DCMAKE_INSTALL_PREFIX="$ws/install_$variant" -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-      -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-      -DOMNI_GAIT_SANITIZE="$sanitizers" -DCATKIN_ENABLE_TESTING=ON \
-      -j2 "$@") >"$log" 2>&1 || status=$?
+  # shellcheck disable=SC2206
+  local cmd=(env -u CMAKE_PREFIX_PATH -u ROS_PACKAGE_PATH catkin_make --source "$ws/src"
+    --build "$ws/build_$variant" -DCATKIN_DEVEL_PREFIX="$ws/devel_$variant"
+    -DCMAKE_INSTALL_PREFIX="$ws/install_$variant" -DPYTHON_EXECUTABLE=/usr/bin/python3
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG"
+    -DOMNI_GAIT_SANITIZE="$sanitizers" -DCATKIN_ENABLE_TESTING=ON ${OMNI_GAIT_CMAKE_ARGS:-})
+  built=()
+  if (cd "$ws" && "${cmd[@]}" help) >"$log" 2>&1; then
+    for t in "$@"; do
+      grep -qx "\.\.\. $t" "$log" && built+=("$t")
+    done
+    echo "sanitize: building $variant (-fsanitize=$sanitizers): ${built[*]} (log: $log)" >&2
+    [ ${#built[@]} -eq 0 ] || (cd "$ws" && "${cmd[@]}" -j2 "${built[@]}") >>"$log" 2>&1 || status=$?
+  else
+    status=$?
+  fi
   if [ "$status" != 0 ]; then
     tail -n 40 "$log" >&2
     echo "sanitize: the $variant build failed (see $log)" >&2
@@ -163,10 +178,14 @@ for v in "${variants[@]}"; do
   t0=$(date +%s)
   case $v in
     asan)
-      if build asan address,undefined "${asan_tests[@]}"; then gtests asan "${asan_tests[@]}"; fi ;;
+      if build asan address,undefined "${asan_tests[@]}" && [ ${#built[@]} -gt 0 ]; then gtests asan "${built[@]}"; fi ;;
     tsan)
       if build tsan thread "${tsan_targets[@]}"; then
-        gtests tsan "${tsan_tests[@]}"
+        [[ " ${built[*]} " != *" test_node_units "* ]] || gtests tsan "${tsan_tests[@]}"
+        if [ ${#built[@]} -ne ${#tsan_targets[@]} ]; then
+          echo "sanitize: tsan: no nodelets in this configuration (OMNI_GAIT_CMAKE_ARGS): their runs left out" >&2
+          continue
+        fi
         for t in tsan_nodelets_tick_on_clock tsan_nodelets_threads; do
           # rostest's own case (the launch) as tsan-<run>.xml, test_sim_node's as rosunit-<run>.xml
           run tsan "${t#tsan_}" rostest --results-base-dir "$ws/build/test_results" \
