@@ -40,7 +40,7 @@ struct Result {
   double distance;  ///< base_link x travelled [m]
 };
 
-void command(omni_gait_sim::Simulator* s, const omni_gait::GaitOutput& o, const std::vector<int>& idx) {
+void command(omni_gait::sim::Simulator* s, const omni_gait::GaitOutput& o, const std::vector<int>& idx) {
   int k = 0;
   for (int side = 0; side < 2; ++side) {
     for (int j = 0; j < omni_gait::LegJoints::kSize; ++j) s->setTarget(idx[k++], o.legs[side][j]);
@@ -48,7 +48,7 @@ void command(omni_gait_sim::Simulator* s, const omni_gait::GaitOutput& o, const 
   }
 }
 
-Result run(omni_gait_sim::Simulator* s, bool stepping, double seconds, double vx) {
+Result run(omni_gait::sim::Simulator* s, bool stepping, double seconds, double vx) {
   // Table I with the step height and timing of docs/equations.md, "Feasibility facts".
   omni_gait::GaitConfig cfg;
   if (stepping) {
@@ -103,12 +103,12 @@ Result run(omni_gait_sim::Simulator* s, bool stepping, double seconds, double vx
 int main(int argc, char** argv) {
   double seconds = 20.0;
   double vx = 0.0;  // gait velocity of the stepping case (0 = in place) [1]
-  omni_gait_sim::SimConfig sim;
-  omni_gait_sim::ServoConfig servo;
+  omni_gait::sim::SimConfig sim;
+  omni_gait::sim::ServoConfig servo;
   std::string error;
   const std::string dir = OMNI_GAIT_SOURCE_DIR;
-  if (!omni_gait_sim::loadSimConfig(dir + "/config/sim.yaml", &sim, &error) ||
-      !omni_gait_sim::loadServoConfig(dir + "/config/servo.yaml", &servo, &error)) {
+  if (!omni_gait::sim::loadSimConfig(dir + "/config/sim.yaml", &sim, &error) ||
+      !omni_gait::sim::loadServoConfig(dir + "/config/servo.yaml", &servo, &error)) {
     std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
     return 1;
   }
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
               "p99[us]", "worst[us]", "contacts", "fallen", "x[m]");
   bool ok = true;
   for (bool stepping : {false, true}) {
-    auto s = omni_gait_sim::Simulator::create(urdf, sim, servo, &error);
+    auto s = omni_gait::sim::Simulator::create(urdf, sim, servo, &error);
     if (!s) {
       std::fprintf(stderr, "bench_sim: %s\n", error.c_str());
       return 1;

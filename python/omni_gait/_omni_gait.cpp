@@ -315,15 +315,15 @@ class PySimulator {
   PySimulator(const std::string& urdf, const std::string& sim, const std::string& servo, const std::string& robot,
               const std::map<std::string, double>& start, const std::string& preset) {
     std::string err;
-    omni_gait_sim::SimConfig sim_cfg;
-    omni_gait_sim::ServoConfig servo_cfg;
+    omni_gait::sim::SimConfig sim_cfg;
+    omni_gait::sim::ServoConfig servo_cfg;
     if (!sim.empty()) {
       readFile(sim, "sim config");
-      if (!omni_gait_sim::loadSimConfig(sim, &sim_cfg, &err)) fail(err);
+      if (!omni_gait::sim::loadSimConfig(sim, &sim_cfg, &err)) fail(err);
     }
     if (!servo.empty()) {
       readFile(servo, "servo config");
-      if (!omni_gait_sim::loadServoConfig(servo, &servo_cfg, &err)) fail(err);
+      if (!omni_gait::sim::loadServoConfig(servo, &servo_cfg, &err)) fail(err);
     }
     if (!preset.empty()) {
       if (!servo_cfg.presets.count(preset)) fail("no servo preset '" + preset + "'");
@@ -336,8 +336,8 @@ class PySimulator {
     std::map<std::string, double> pose = start;
     for (const auto& kv : sim_cfg.start_positions) pose[kv.first] = kv.second;
     sim_cfg.start_positions = pose;
-    sim_ = omni_gait_sim::Simulator::create(xml, omni_gait_sim::jointRoles(model), sim_cfg, servo_cfg, &err,
-                                            omni_gait_sim::fileFolder(urdf));
+    sim_ = omni_gait::sim::Simulator::create(xml, omni_gait::sim::jointRoles(model), sim_cfg, servo_cfg, &err,
+                                            omni_gait::sim::fileFolder(urdf));
     if (!sim_) fail(err);
     for (int j = 0; j < sim_->numJoints(); ++j) names_.push_back(sim_->jointName(j));
   }
@@ -372,7 +372,7 @@ class PySimulator {
   }
 
   py::dict state() {
-    const omni_gait_sim::SimState& s = sim_->state();
+    const omni_gait::sim::SimState& s = sim_->state();
     py::dict d;
     d["time"] = s.time;
     d["position"] = vec(s.position);
@@ -407,7 +407,7 @@ class PySimulator {
   const std::vector<std::string>& jointNames() const { return names_; }
 
  private:
-  std::unique_ptr<omni_gait_sim::Simulator> sim_;
+  std::unique_ptr<omni_gait::sim::Simulator> sim_;
   std::vector<std::string> names_;
 };
 
@@ -416,11 +416,11 @@ template <class F>
 auto probeErrors(F&& f) -> decltype(f()) {
   try {
     return f();
-  } catch (const omni_gait_probe::ProbeTimeout& e) {
+  } catch (const omni_gait::probe::ProbeTimeout& e) {
     throw py::value_error(std::string("walk_probe: ") + e.what());
-  } catch (const omni_gait_probe::ProbeError& e) {
+  } catch (const omni_gait::probe::ProbeError& e) {
     throw py::value_error(std::string("walk_probe: error: ") + e.what());
-  } catch (const omni_gait_probe::ProbeInterrupted&) {
+  } catch (const omni_gait::probe::ProbeInterrupted&) {
     throw py::error_already_set();
   }
 }
@@ -434,8 +434,8 @@ bool interrupted() {
 /// walk_probe's run in this process (walk_probe_run.h) with the GIL released; a Ctrl-C stops it.
 py::dict walkProbe(const std::vector<std::string>& args, bool trace, bool report, double timeout) {
   std::string out, trace_text, json_text;
-  omni_gait_probe::TextSink out_sink(&out);
-  omni_gait_probe::ProbeIo io;
+  omni_gait::probe::TextSink out_sink(&out);
+  omni_gait::probe::ProbeIo io;
   io.out = &out_sink;
   io.trace = trace ? &trace_text : nullptr;
   io.json = report ? &json_text : nullptr;
@@ -443,7 +443,7 @@ py::dict walkProbe(const std::vector<std::string>& args, bool trace, bool report
   io.interrupted = interrupted;
   const int status = probeErrors([&] {
     py::gil_scoped_release nogil;
-    return omni_gait_probe::runWalkProbe(args, io);
+    return omni_gait::probe::runWalkProbe(args, io);
   });
   py::dict d;
   d["status"] = status;
@@ -488,7 +488,7 @@ py::dict runItem(const py::handle& v, const std::string& key, std::initializer_l
   return d;
 }
 
-void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
+void runLists(const py::dict& d, omni_gait::probe::ProbeRun* run) {
   if (d.contains("segments"))
     for (const auto& s : runValue<py::list>(d["segments"], "segments")) {
       const py::dict g = runItem(s, "segments", {"velocity", "walk", "duration"});
@@ -496,7 +496,7 @@ void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
       const std::array<double, 3> v =
           g.contains("velocity") ? array3(g["velocity"], "segments.velocity") : std::array<double, 3>{{0, 0, 0}};
       if (!g.contains("duration")) fail("walk_run: segments: a segment needs a duration");
-      run->segments.push_back(omni_gait_probe::makeSegment(v, walk, runValue<double>(g["duration"], "segments.duration")));
+      run->segments.push_back(omni_gait::probe::makeSegment(v, walk, runValue<double>(g["duration"], "segments.duration")));
     }
   if (d.contains("pushes"))
     for (const auto& p : runValue<py::list>(d["pushes"], "pushes")) {
@@ -504,8 +504,8 @@ void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
       if (!g.contains("time") || !g.contains("link") || !g.contains("impulse"))
         fail("walk_run: pushes: a push needs time, link and impulse");
       const double duration = g.contains("duration") ? runValue<double>(g["duration"], "pushes.duration")
-                                                     : omni_gait_probe::PushSpec{}.duration;
-      run->pushes.push_back(omni_gait_probe::makePush(runValue<double>(g["time"], "pushes.time"),
+                                                     : omni_gait::probe::PushSpec{}.duration;
+      run->pushes.push_back(omni_gait::probe::makePush(runValue<double>(g["time"], "pushes.time"),
                                                       runValue<std::string>(g["link"], "pushes.link"),
                                                       array3(g["impulse"], "pushes.impulse"), duration));
     }
@@ -518,7 +518,7 @@ void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
       if (v.size() != 3 || (pose.size() != 3 && pose.size() != 6))
         fail("walk_run: obstacles: size takes 3 values, pose 3 or 6");
       v.insert(v.end(), pose.begin(), pose.end());
-      run->obstacles.push_back(omni_gait_probe::makeObstacle(v));
+      run->obstacles.push_back(omni_gait::probe::makeObstacle(v));
     }
   if (d.contains("imu_dropouts"))
     for (const auto& w : runValue<py::list>(d["imu_dropouts"], "imu_dropouts")) {
@@ -529,14 +529,14 @@ void runLists(const py::dict& d, omni_gait_probe::ProbeRun* run) {
 }
 
 /// The run description (a dict, walk_run's doc string) as walk_probe's ProbeRun.
-omni_gait_probe::ProbeRun probeRun(const py::dict& d) {
+omni_gait::probe::ProbeRun probeRun(const py::dict& d) {
   for (const auto& kv : d) {
     const std::string k = py::str(kv.first);
     bool known = false;
     for (const char* key : kRunKeys) known = known || k == key;
     if (!known) fail("walk_run: unknown key '" + k + "'");
   }
-  omni_gait_probe::ProbeRun run;
+  omni_gait::probe::ProbeRun run;
   auto text = [&](const char* k, std::string* out) {
     if (d.contains(k) && !d[k].is_none()) *out = runValue<std::string>(d[k], k);
   };
@@ -577,8 +577,8 @@ omni_gait_probe::ProbeRun probeRun(const py::dict& d) {
 }
 
 /// The report as Python values: maps as dicts, lists, numbers as json.loads gives --json's.
-py::object reportObject(const omni_gait_probe::ReportValue& v) {
-  using Kind = omni_gait_probe::ReportValue::Kind;
+py::object reportObject(const omni_gait::probe::ReportValue& v) {
+  using Kind = omni_gait::probe::ReportValue::Kind;
   switch (v.kind) {
     case Kind::kNull: return py::none();
     case Kind::kBool: return py::bool_(v.boolean);
@@ -602,18 +602,18 @@ py::object reportObject(const omni_gait_probe::ReportValue& v) {
 
 /// walk_probe's run of a run description (a dict) in this process, with the GIL released.
 py::dict walkRun(const py::dict& description, bool trace, bool report, bool csv, bool json, double timeout) {
-  const omni_gait_probe::ProbeRun run = probeErrors([&] { return probeRun(description); });
+  const omni_gait::probe::ProbeRun run = probeErrors([&] { return probeRun(description); });
   std::string out, csv_text;
-  omni_gait_probe::TextSink out_sink(&out);
-  omni_gait_probe::ProbeIo io;
+  omni_gait::probe::TextSink out_sink(&out);
+  omni_gait::probe::ProbeIo io;
   io.out = &out_sink;
   io.trace = csv ? &csv_text : nullptr;
   io.columns = trace;
   io.timeout = timeout;
   io.interrupted = interrupted;
-  const omni_gait_probe::ProbeResult result = probeErrors([&] {
+  const omni_gait::probe::ProbeResult result = probeErrors([&] {
     py::gil_scoped_release nogil;
-    return omni_gait_probe::runProbe(run, io);
+    return omni_gait::probe::runProbe(run, io);
   });
   py::dict d;
   d["status"] = result.status;
@@ -626,7 +626,7 @@ py::dict walkRun(const py::dict& description, bool trace, bool report, bool csv,
     columns = c;
   }
   if ((report || json) && !result.checked) {
-    const omni_gait_probe::ReportValue tree = omni_gait_probe::probeReport(run, result);
+    const omni_gait::probe::ReportValue tree = omni_gait::probe::probeReport(run, result);
     if (report) values = reportObject(tree);
     if (json) json_text = py::str(tree.json());
   }

@@ -312,7 +312,7 @@ def check_simulation(s, pkg, robot, gait_config):
     the scenario's gait_params, config/sim.yaml, the robot's servo file with the scenario's servo
     overrides and preset, the obstacles, the pushes): walk_probe's check (through the binding's
     walk_run, `check`) of the in-process run's description, which loads them as a run does and
-    builds the simulator (omni_gait_sim::Simulator::create validates them with the simulator's own
+    builds the simulator (omni_gait::sim::Simulator::create validates them with the simulator's own
     ranges). Else its one error line (the merged configs named servo.yaml, gait.yaml, sim_config.yaml)."""
     robot = as_robot(robot, pkg)
     run = probe_run(s, *merged_configs(pkg, s, gait_config, robot), robot)

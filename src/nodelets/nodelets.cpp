@@ -41,17 +41,17 @@ class SimNodelet : public nodelet::Nodelet {
     nh.setCallbackQueue(&queue_);
     pnh.setCallbackQueue(&queue_);
     std::string error;
-    std::unique_ptr<omni_gait_sim::Simulator> sim = omni_gait_sim::createSimulator(nh, pnh, &error);
+    std::unique_ptr<omni_gait::sim::Simulator> sim = omni_gait::sim::createSimulator(nh, pnh, &error);
     if (!sim) {
       ROS_FATAL("sim_node: %s", error.c_str());
       throw std::runtime_error("sim_node: " + error);
     }
-    node_ = std::make_unique<omni_gait_sim::SimNode>(nh, pnh, std::move(sim), &queue_);
+    node_ = std::make_unique<omni_gait::sim::SimNode>(nh, pnh, std::move(sim), &queue_);
     thread_ = std::thread([this] { node_->run(); });
   }
 
   ros::CallbackQueue queue_;  // the simulator's subscriptions and services, served by thread_
-  std::unique_ptr<omni_gait_sim::SimNode> node_;
+  std::unique_ptr<omni_gait::sim::SimNode> node_;
   std::thread thread_;
 };
 

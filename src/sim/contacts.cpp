@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 Contacts::Contacts(dWorldID world, const ContactParams& p)
     : world_(world), group_(dJointGroupCreate(0)), params_(p) {
@@ -180,4 +181,5 @@ void Contacts::nearCallback(void* data, dGeomID a, dGeomID b) {
   self->count_ += n;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

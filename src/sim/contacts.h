@@ -25,7 +25,8 @@
 
 #include <vector>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// Contact surface [see config/sim.yaml].
 struct ContactParams {
@@ -78,4 +79,5 @@ class Contacts {
   int count_ = 0;
 };
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

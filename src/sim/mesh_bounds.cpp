@@ -13,7 +13,8 @@
 #include <cstdlib>
 #include <limits>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 bool isDir(const std::string& p) {
@@ -195,4 +196,5 @@ std::string meshBoxText(const std::string& filename, const MeshBox& box) {
   return "mesh " + filename + " collides as its bounding box " + buf;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -7,7 +7,8 @@
 #include <Eigen/Core>
 #include <string>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// An axis-aligned box in a mesh's own frame [m].
 struct MeshBox {
@@ -46,4 +47,5 @@ inline constexpr const char* kMeshOnlyAdvice =
     "add a <collision> with a <box size=\"x y z\"/> (or a sphere or cylinder) around it to that link in the "
     "URDF (the simulator takes box, sphere and cylinder collisions, and a mesh it can read as its bounding box)";
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

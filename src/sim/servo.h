@@ -54,7 +54,8 @@
 #include <cmath>
 #include <limits>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// Parameters of one servo. Defaults: MX-106 at 14.8 V, compliance slope 32 (the paper's).
 struct ServoParams {
@@ -257,4 +258,5 @@ class Servo {
   std::vector<double> line_ = std::vector<double>(1, 0.0);
 };
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -6,7 +6,8 @@
 
 #include "sim_robot.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 struct SimKey {
@@ -284,4 +285,5 @@ bool loadServoConfigText(const std::string& text, const std::string& name, Servo
   return loadServo(name, &text, out, error);
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

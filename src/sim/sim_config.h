@@ -9,7 +9,8 @@
 
 #include "servo.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// A static box in the world.
 struct Obstacle {
@@ -101,4 +102,5 @@ bool loadServoConfig(const std::string& path, ServoConfig* out, std::string* err
 bool loadSimConfigText(const std::string& text, const std::string& name, SimConfig* out, std::string* error);
 bool loadServoConfigText(const std::string& text, const std::string& name, ServoConfig* out, std::string* error);
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

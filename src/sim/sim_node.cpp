@@ -33,7 +33,8 @@
 #include "share_dir.h"
 #include "yaml_config.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 /// A log throttle on wall time: sim_node owns the clock, and ROS_*_THROTTLE (ROS time) would stay
@@ -554,4 +555,5 @@ std::unique_ptr<Simulator> createSimulator(const ros::NodeHandle& nh, const ros:
   return s;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -36,7 +36,8 @@
 
 #include "simulator.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// Builds the simulator from robot_description (nh) and the private parameters (pnh): ~sim_config,
 /// ~servo_config (default: the package's config/sim.yaml, config/servo.yaml), their scalars as
@@ -63,4 +64,5 @@ class SimNode {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

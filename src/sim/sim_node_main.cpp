@@ -12,12 +12,12 @@ int main(int argc, char** argv) {
   ros::init(argc, argv, "sim_node");
   ros::NodeHandle nh, pnh("~");
   std::string error;
-  std::unique_ptr<omni_gait_sim::Simulator> sim = omni_gait_sim::createSimulator(nh, pnh, &error);
+  std::unique_ptr<omni_gait::sim::Simulator> sim = omni_gait::sim::createSimulator(nh, pnh, &error);
   if (!sim) {
     ROS_FATAL("sim_node: %s", error.c_str());
     return 1;
   }
-  omni_gait_sim::SimNode node(nh, pnh, std::move(sim), ros::getGlobalCallbackQueue());
+  omni_gait::sim::SimNode node(nh, pnh, std::move(sim), ros::getGlobalCallbackQueue());
   node.run();
   return 0;
 }

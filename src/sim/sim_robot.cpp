@@ -1,6 +1,7 @@
 #include "sim_robot.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 bool isLegRole(const std::string& role) {
   for (const char* n : omni_gait::kLegJointNames)
@@ -49,4 +50,5 @@ std::map<std::string, double> startPose(const omni_gait::robot::RobotModel& r, c
   return q;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -11,7 +11,8 @@
 #include "omni_gait/engine.h"
 #include "robot/robot_model.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// The roles of a humanoid's URDF joints in the gait. Empty: not a robot the gait reads (no leg
 /// self-collision, no settings by role, no preset).
@@ -48,4 +49,5 @@ std::map<std::string, double> startPose(const omni_gait::robot::RobotModel& r, c
                                         const omni_gait::ArmConfig& arms,
                                         const std::map<std::string, double>& overrides);
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

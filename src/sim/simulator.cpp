@@ -6,7 +6,8 @@
 #include <limits>
 #include <stdexcept>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 constexpr int kMaxPushes = 16;
@@ -472,4 +473,5 @@ Eigen::Isometry3d Simulator::linkPose(int link) const {
   return bodyPose(robot_.bodies[l.body]) * body_from_root * l.in_body;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

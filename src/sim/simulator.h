@@ -22,7 +22,8 @@
 #include "sim_robot.h"
 #include "urdf_world.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// What the robot's sensors and the ground truth say after the last step.
 struct SimState {
@@ -188,4 +189,5 @@ class Simulator {
   SimState state_;
 };
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

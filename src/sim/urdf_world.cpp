@@ -11,7 +11,8 @@
 #include <cmath>
 #include <map>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 Eigen::Isometry3d toIso(const urdf::Pose& p) {
@@ -448,4 +449,5 @@ void placeOdeRobot(const PhysicsModel& m, const OdeRobot& r, const std::vector<E
   }
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

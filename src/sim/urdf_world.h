@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 /// A collision shape of a body, in the frame of the body's root link.
 struct Shape {
@@ -154,4 +155,5 @@ void placeOdeRobot(const PhysicsModel& m, const OdeRobot& r,
 void toOde(const Eigen::Matrix3d& R, dMatrix3 out);
 Eigen::Matrix3d fromOde(const dReal* R);
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

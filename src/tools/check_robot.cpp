@@ -613,13 +613,13 @@ void checkCollisions(Check* c, const rb::RobotModel& model, const std::vector<rb
     if (kv.second.first == 0) {
       for (const rb::CollisionShape& s : shapes) {
         if (s.link != kv.first) continue;
-        omni_gait_sim::MeshBox box;
+        omni_gait::sim::MeshBox box;
         std::string why;
-        if (omni_gait_sim::meshBounds(s.mesh, s.size, omni_gait_sim::fileFolder(c->opt.urdf_path), &box, &why)) {
-          c->say("note: link '" + kv.first + "': " + omni_gait_sim::meshBoxText(s.mesh, box));
+        if (omni_gait::sim::meshBounds(s.mesh, s.size, omni_gait::sim::fileFolder(c->opt.urdf_path), &box, &why)) {
+          c->say("note: link '" + kv.first + "': " + omni_gait::sim::meshBoxText(s.mesh, box));
         } else {
           c->problems.push_back("link '" + kv.first + "' collides only as a mesh, and its mesh " + s.mesh +
-                                " cannot be read: " + why + "; " + omni_gait_sim::kMeshOnlyAdvice);
+                                " cannot be read: " + why + "; " + omni_gait::sim::kMeshOnlyAdvice);
           break;
         }
       }

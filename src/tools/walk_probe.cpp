@@ -8,12 +8,12 @@
 #include "walk_probe_run.h"
 
 int main(int argc, char** argv) {
-  omni_gait_probe::TextSink out(stdout);
-  omni_gait_probe::ProbeIo io;
+  omni_gait::probe::TextSink out(stdout);
+  omni_gait::probe::ProbeIo io;
   io.out = &out;
   try {
-    return omni_gait_probe::runWalkProbe(std::vector<std::string>(argv + 1, argv + argc), io);
-  } catch (const omni_gait_probe::ProbeError& e) {
+    return omni_gait::probe::runWalkProbe(std::vector<std::string>(argv + 1, argv + argc), io);
+  } catch (const omni_gait::probe::ProbeError& e) {
     std::fflush(stdout);
     std::fprintf(stderr, "walk_probe: error: %s\n", e.what());
     return 2;

@@ -7,7 +7,8 @@
 
 #include "walk_probe_run.h"
 
-namespace omni_gait_probe {
+namespace omni_gait {
+namespace probe {
 
 ReportValue ReportValue::of(bool b) {
   ReportValue v;
@@ -211,4 +212,5 @@ ReportValue probeReport(const ProbeRun& run, const ProbeResult& r) {
   return j;
 }
 
-}  // namespace omni_gait_probe
+}  // namespace probe
+}  // namespace omni_gait

@@ -24,7 +24,8 @@
 #include "yaml_config.h"
 #include "walk_probe_run.h"
 
-namespace omni_gait_probe {
+namespace omni_gait {
+namespace probe {
 namespace {
 
 [[noreturn]] void fail(const std::string& m) { throw ProbeError(m); }
@@ -132,7 +133,7 @@ Eigen::Vector3d vec3(const std::array<double, 3>& a) { return Eigen::Vector3d(a[
 
 /// The simulator's IMU (base_link, as sim_node publishes it): orientation relative to gravity,
 /// angular velocity in the body frame.
-omni_gait::ImuSample imuSample(const omni_gait_sim::SimState& now) {
+omni_gait::ImuSample imuSample(const omni_gait::sim::SimState& now) {
   omni_gait::ImuSample sample;
   sample.orientation = Eigen::Quaterniond(now.imu_orientation);
   sample.angular_velocity = now.base.linear().transpose() * now.base_angular_velocity;
@@ -241,14 +242,14 @@ class ProbeRunner {
   omni_gait::GaitConfig gait_;
   omni_gait::ArmConfig arms_;
   omni_gait::FeedbackConfig feedback_cfg_;
-  omni_gait_sim::SimConfig sim_cfg_;
-  omni_gait_sim::ServoConfig servo_cfg_;
+  omni_gait::sim::SimConfig sim_cfg_;
+  omni_gait::sim::ServoConfig servo_cfg_;
   std::string urdf_xml_;
   omni_gait::robot::RobotModel robot_;
   omni_gait::robot::TargetLayout layout_;
   std::unique_ptr<omni_gait::controller::GaitController> controller_;
   omni_gait::ValidConfig valid_gait_, valid_no_lift_;
-  std::unique_ptr<omni_gait_sim::Simulator> sim_;
+  std::unique_ptr<omni_gait::sim::Simulator> sim_;
   std::vector<int> target_idx_;
   int leg_idx_[2][6] = {};
   int steps_per_tick_ = 1;
@@ -305,18 +306,18 @@ void ProbeRunner::loadConfigs() {
   // A directory, binary, non-UTF-8 or empty file: one line.
   if (!sim.inMemory()) readFile(sim.path, "sim config");
   if (!servo.inMemory()) readFile(servo.path, "servo config");
-  if (sim.inMemory() ? !omni_gait_sim::loadSimConfigText(sim.text, sim.path, &sim_cfg_, &err)
-                     : !omni_gait_sim::loadSimConfig(sim.path, &sim_cfg_, &err))
+  if (sim.inMemory() ? !omni_gait::sim::loadSimConfigText(sim.text, sim.path, &sim_cfg_, &err)
+                     : !omni_gait::sim::loadSimConfig(sim.path, &sim_cfg_, &err))
     fail(err);
-  if (servo.inMemory() ? !omni_gait_sim::loadServoConfigText(servo.text, servo.path, &servo_cfg_, &err)
-                       : !omni_gait_sim::loadServoConfig(servo.path, &servo_cfg_, &err))
+  if (servo.inMemory() ? !omni_gait::sim::loadServoConfigText(servo.text, servo.path, &servo_cfg_, &err)
+                       : !omni_gait::sim::loadServoConfig(servo.path, &servo_cfg_, &err))
     fail(err);
   if (!run_.preset.empty()) {
     if (!servo_cfg_.presets.count(run_.preset)) fail("--preset: no preset '" + run_.preset + "' in " + servo.path);
     servo_cfg_.preset = run_.preset;
   }
   for (std::size_t i = 0; i < run_.obstacles.size(); ++i) {
-    omni_gait_sim::Obstacle o;
+    omni_gait::sim::Obstacle o;
     o.name = "obstacle" + std::to_string(i);
     o.size = run_.obstacles[i].size;
     o.pose = run_.obstacles[i].pose;
@@ -379,8 +380,8 @@ void ProbeRunner::makeSimulator() {
   for (std::size_t i = 0; i < layout_.names.size(); ++i) start[layout_.names[i]] = q_urdf[i];
   for (const auto& kv : sim_cfg_.start_positions) start[kv.first] = kv.second;
   sim_cfg_.start_positions = start;
-  sim_ = omni_gait_sim::Simulator::create(urdf_xml_, omni_gait_sim::jointRoles(robot_), sim_cfg_, servo_cfg_, &err,
-                                          omni_gait_sim::fileFolder(run_.urdf));
+  sim_ = omni_gait::sim::Simulator::create(urdf_xml_, omni_gait::sim::jointRoles(robot_), sim_cfg_, servo_cfg_, &err,
+                                          omni_gait::sim::fileFolder(run_.urdf));
   if (!sim_) fail(err);
   for (const std::string& n : sim_->model().notes) out_.print("note: %s\n", n.c_str());  // mesh-only collisions
   // Simulator joint index per target of the layout, and per leg joint (for the measurements).
@@ -564,7 +565,7 @@ void ProbeRunner::stepPhysics() {
 void ProbeRunner::measure(const Segment& seg, std::size_t k, const omni_gait::GaitInput& given,
                           Eigen::Isometry3d* prev, Eigen::Vector2d* body_disp, double* yaw_total) {
   const omni_gait::GaitOutput& out = controller_->output().gait;
-  const omni_gait_sim::SimState& st = sim_->state();
+  const omni_gait::sim::SimState& st = sim_->state();
   const bool full_walk = seg.walk && out.state == omni_gait::MotionState::kWalking;
   for (int s = 0; s < 2; ++s)
     for (int j = 0; j < 6; ++j) {
@@ -592,7 +593,7 @@ void ProbeRunner::measure(const Segment& seg, std::size_t k, const omni_gait::Ga
 /// The trace's row of this tick (the columns in walk_probe_run.h).
 void ProbeRunner::traceRow(std::size_t k, const omni_gait::GaitInput& given) {
   const omni_gait::GaitOutput& out = controller_->output().gait;
-  const omni_gait_sim::SimState& st = sim_->state();
+  const omni_gait::sim::SimState& st = sim_->state();
   const Eigen::Vector3d p = st.base.translation();
   const double yaw = yawOf(st.base);
   double roll, pitch;
@@ -763,7 +764,7 @@ ObstacleSpec makeObstacle(const std::vector<double>& v) {
     o.size[i] = v[i];
     if (!(o.size[i] > 0)) fail("--obstacle sizes must be positive");
   }
-  omni_gait_sim::Obstacle defaults;
+  omni_gait::sim::Obstacle defaults;
   o.pose = defaults.pose;
   for (std::size_t i = 3; i < v.size(); ++i) o.pose[i - 3] = v[i];
   return o;
@@ -829,7 +830,7 @@ int runWalkProbe(const std::vector<std::string>& args, const ProbeIo& io) {
   ProbeRun run;
   parseProbeArgs(args, &run);
   if (run.servo_keys) {
-    for (const std::string& k : omni_gait_sim::servoScalarKeys()) io.out->print("%s\n", k.c_str());
+    for (const std::string& k : omni_gait::sim::servoScalarKeys()) io.out->print("%s\n", k.c_str());
     return 0;
   }
   const ProbeResult result = runProbe(run, io);
@@ -848,4 +849,5 @@ int runWalkProbe(const std::vector<std::string>& args, const ProbeIo& io) {
   return result.status;
 }
 
-}  // namespace omni_gait_probe
+}  // namespace probe
+}  // namespace omni_gait

@@ -89,7 +89,8 @@
 #include <utility>
 #include <vector>
 
-namespace omni_gait_probe {
+namespace omni_gait {
+namespace probe {
 
 /// Bad options or files: the one line walk_probe prints after "walk_probe: error: " (exit 2).
 struct ProbeError : std::runtime_error {
@@ -289,4 +290,5 @@ ReportValue probeReport(const ProbeRun& run, const ProbeResult& result);
 /// 1 when it fell. Throws ProbeError (bad options or files), ProbeTimeout, ProbeInterrupted.
 int runWalkProbe(const std::vector<std::string>& args, const ProbeIo& io);
 
-}  // namespace omni_gait_probe
+}  // namespace probe
+}  // namespace omni_gait

@@ -12,7 +12,8 @@
 #include "sim_robot.h"
 #include "simulator.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 
 inline std::string sourcePath(const std::string& rel) { return std::string(OMNI_GAIT_SOURCE_DIR) + "/" + rel; }
 
@@ -63,4 +64,5 @@ inline std::unique_ptr<Simulator> makeSim(const SimConfig& sim = projectSimConfi
   return s;
 }
 
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -15,7 +15,8 @@
 
 #include "sim_fixture.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 namespace rb = omni_gait::robot;
@@ -291,4 +292,5 @@ TEST(AnyRobot, MeshOnlyCollisionIsOneLineNamingTheLink) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -11,7 +11,8 @@
 #include "sim_fixture.h"
 #include "yaml_config.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 /// A URDF of one free box (0.2 x 0.2 x 0.1 m, 2 kg): the "robot" is a block on the floor.
@@ -341,4 +342,5 @@ TEST(Solver, DefaultSettingsWalkLikeTheExactSolver) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -14,7 +14,8 @@
 #include "mesh_bounds.h"
 #include "sim_fixture.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 namespace rb = omni_gait::robot;
@@ -279,4 +280,5 @@ TEST(MeshCollision, RobotWithMeshFeetStands) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -6,7 +6,8 @@
 
 #include "sim_fixture.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 TEST(Model, UrdfHasTheIssuesProportions) {
@@ -232,4 +233,5 @@ TEST(Config, UnknownKeysAndBadValuesAreErrors) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -19,7 +19,8 @@ void* operator new(std::size_t n) {
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 TEST(RealTime, StepDoesNotAllocate) {
@@ -41,4 +42,5 @@ TEST(RealTime, StepDoesNotAllocate) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

@@ -5,7 +5,8 @@
 
 #include "sim_fixture.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 constexpr double kUnit = 300.0 / 1024.0 * M_PI / 180.0;
@@ -316,4 +317,5 @@ TEST(Servo, CoulombFrictionHoldsAndSlips) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait

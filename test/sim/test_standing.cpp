@@ -6,7 +6,8 @@
 
 #include "sim_fixture.h"
 
-namespace omni_gait_sim {
+namespace omni_gait {
+namespace sim {
 namespace {
 
 /// Commands the halt pose of config/dynaped.yaml (GaitConfig defaults = Table I) to every joint.
@@ -291,4 +292,5 @@ TEST(Targets, AreClampedToTheJointLimits) {
 }
 
 }  // namespace
-}  // namespace omni_gait_sim
+}  // namespace sim
+}  // namespace omni_gait
