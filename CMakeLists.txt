@@ -57,7 +57,7 @@ catkin_package(
 # The gait engine: header-only, standard library and Eigen only (no ROS).
 include(cmake/engine_target.cmake)
 
-# One file per part of the project, each owned by its issue.
+# One file per part of the project, named after what it builds.
 include(cmake/engine.cmake)   # YAML loader, gait_pattern CLI, engine tests and benchmark
 include(cmake/packaging.cmake)  # the engine alone with plain CMake: its install, find_package test
 # urdfdom (the robot layer) and ODE (the simulator) are needed only by the parts that use them.

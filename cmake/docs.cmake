@@ -1,4 +1,4 @@
-# The documentation (issue 29): test/docs/test_docs.py checks that README.md and docs/*.md name only
+# The documentation's test: test/docs/test_docs.py checks that README.md and docs/*.md name only
 # what exists (relative links and their headings, repository paths, `rosrun omni_gait X` programs).
 # A plain Python unittest (no ROS graph) written as JUnit XML by rosunit; catkin_add_nosetests would
 # skip it silently where python3-nose is not installed (Debian 12 and the set-up scripts have no nose).

@@ -1,4 +1,5 @@
-# The gait engine issue: YAML loader, gait_pattern CLI, engine unit tests, engine benchmark.
+# The engine's YAML loader (omni_gait_yaml), the gait_pattern CLI, the engine's unit tests (test_engine)
+# and its benchmark (bench_engine).
 add_library(omni_gait_yaml src/yaml_config.cpp)
 target_include_directories(omni_gait_yaml PUBLIC include src ${EIGEN3_INCLUDE_DIR})
 target_link_libraries(omni_gait_yaml PUBLIC omni_gait_engine yaml-cpp)

@@ -1,4 +1,4 @@
-# The reliability issue: the fault-injection suite test/faults/ (bad files for every tool, node
+# The fault-injection suite test/faults/ (bad files for every tool, node
 # faults: kills, restarts, silent topics, live parameters; a simulated soak). Every *.test there is a
 # rostest; test_faults_units.cpp holds the ROS-free unit tests of the node's reliability pieces.
 if(CATKIN_ENABLE_TESTING AND TARGET sim_node AND TARGET gait_node)

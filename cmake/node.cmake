@@ -1,4 +1,4 @@
-# The gait node issue: gait_node (roscpp), its URDF / rosparam loaders, tests and benchmark.
+# gait_node (roscpp) and its library omni_gait_node_lib (URDF / rosparam loaders), its tests and benchmark.
 add_library(omni_gait_node_lib STATIC
   src/node/node_params.cpp
   src/node/gait_node.cpp)

@@ -1,4 +1,4 @@
-# The packaging issue: the engine alone is a plain CMake package (cmake/engine_only.cmake) and catkin's
+# The engine's packaging: the engine alone is a plain CMake package (cmake/engine_only.cmake) and catkin's
 # config gives omni_gait::engine too (cmake/omni_gait-extras.cmake.in). test_engine_export installs the
 # engine with plain CMake (catkin hidden) into a scratch prefix and builds and runs an outside project
 # (test/packaging/app: find_package(omni_gait) + omni_gait::engine) against it and against this devel

@@ -1,4 +1,4 @@
-# The Python binding (issue 12): omni_gait._omni_gait (pybind11, Debian's pybind11-dev) of the engine,
+# The Python binding: omni_gait._omni_gait (pybind11, Debian's pybind11-dev) of the engine,
 # the robot layer and the simulator core, behind the package python/omni_gait (its source beside it,
 # python/omni_gait/_omni_gait.cpp; catkin_python_setup in
 # CMakeLists.txt). Built into the devel space's Python package folder, installed beside it.

@@ -1,4 +1,4 @@
-# The walking and tuning issues: the scenario runner (scripts/run_scenario) and its rostests on the shorter
+# The scenario runner and the tuner (scripts/run_scenario, scripts/tune_gait), and their rostests on the shorter
 # scenarios of scenarios/ (each run starts its own master, sim_node and gait_node: nodelets in
 # nodelet_host, cmake/nodelets.cmake, or the executables).
 catkin_install_python(PROGRAMS scripts/run_scenario scripts/tune_gait DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,4 +1,4 @@
-# The simulator issue: URDF + ODE simulator core (no ROS), sim_node, tests and benchmark.
+# The simulator: the URDF + ODE core omni_gait_sim (no ROS), sim_node, its tests and benchmark.
 pkg_check_modules(ODE REQUIRED ode)  # here, so that only a build with the simulator needs ODE
 # assimp (Debian's libassimp-dev, its CMake config: assimp::assimp) reads a mesh-only collision's
 # bounding box; only the simulator and check_robot (tools.cmake) use it, through this library.
