@@ -7,7 +7,7 @@ if(CATKIN_ENABLE_TESTING AND TARGET sim_node AND TARGET gait_node)
   foreach(_t ${_omni_gait_scenario_tests})
     add_rostest(${_t} DEPENDENCIES sim_node gait_node omni_gait_nodelets nodelet_host walk_probe gait_pattern)
   endforeach()
-  # The tuning issue: tune_gait (scripts/tune_gait) on the in-process backend.
+  # tune_gait (scripts/tune_gait) on the in-process backend.
   file(GLOB _omni_gait_tune_tests ${PROJECT_SOURCE_DIR}/test/tune/*.test)
   foreach(_t ${_omni_gait_tune_tests})
     add_rostest(${_t} DEPENDENCIES walk_probe gait_pattern)
