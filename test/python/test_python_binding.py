@@ -39,6 +39,18 @@ def tool(name):
     return found[0]
 
 
+class TraceRows:
+    """walk_probe --trace rows checked against a run in Python: time, trunk position, tau, right knee."""
+
+    def assertIsRow(self, st, out, row):
+        self.assertEqual('%.3f' % st['time'], row['t'])
+        p = st['base_position']
+        for k, c in enumerate('xyz'):
+            self.assertEqual('%.5f' % p[k], row[c], (row['t'], c))
+        self.assertEqual('%.5f' % out['tau'], row['tau'], row['t'])
+        self.assertEqual('%.5f' % out['legs'][0][3], row['r_knee_cmd'], row['t'])
+
+
 class Engine(unittest.TestCase):
     def test_pattern_is_gait_patterns_bit_for_bit(self):
         for args, v, pure in ((['--config', CONFIG], (0.5, 0.2, -0.3), False),
@@ -148,7 +160,7 @@ class Command(unittest.TestCase):
         self.assertEqual([sg.rsplit(',', 1)[0] for sg in segs], expect)
 
 
-class Controller(unittest.TestCase):
+class Controller(TraceRows, unittest.TestCase):
     """GaitController: gait_node's tick (the C++ class gait_node and walk_probe call)."""
     MV = (0.3, 0.1, 0.8)
     CAPTURE = os.path.join(PKG, 'config', 'feedback_capture.yaml')
@@ -203,12 +215,7 @@ class Controller(unittest.TestCase):
             imu = {'orientation': st['imu_orientation'], 'angular_velocity': st['imu_angular_velocity']}
             out = ctl.step(0.01, [1.0, 0.0, 0.0], walk=True, imu=imu, si=False, walk_on_command=False)
             st = sim.step(dict(zip(ctl.joint_names, out['targets'])), duration=0.01)
-            self.assertEqual('%.3f' % st['time'], row['t'])
-            p = st['base_position']
-            for k, c in enumerate('xyz'):
-                self.assertEqual('%.5f' % p[k], row[c], (row['t'], c))
-            self.assertEqual('%.5f' % out['tau'], row['tau'], row['t'])
-            self.assertEqual('%.5f' % out['legs'][0][3], row['r_knee_cmd'], row['t'])
+            self.assertIsRow(st, out, row)
             fb = out['feedback']
             self.assertEqual('%.4f' % fb['gate'], row['fb_gate'], row['t'])
             self.assertEqual('%.5f' % fb['reference'][0], row['ref_pitch'], row['t'])
@@ -240,7 +247,7 @@ class Controller(unittest.TestCase):
             omni_gait.GaitController(CONFIG, max_velocity=(0.3, -0.1, 0.8))
 
 
-class Walk(unittest.TestCase):
+class Walk(TraceRows, unittest.TestCase):
     def test_engine_and_simulator_are_walk_probe_bit_for_bit(self):
         """Forward at V~ 1 for 3 s, from the halt pose: every trace row of walk_probe, as it prints
         them, from the binding's loop in walk_probe's order (one halted tick for the start pose,
@@ -257,12 +264,7 @@ class Walk(unittest.TestCase):
         for row in rows:
             out = eng.step(0.01, [1.0, 0.0, 0.0], walk=True)
             st = sim.step(dict(zip(eng.joint_names, out['targets'])), duration=0.01)
-            self.assertEqual('%.3f' % st['time'], row['t'])
-            p = st['base_position']
-            for k, c in enumerate('xyz'):
-                self.assertEqual('%.5f' % p[k], row[c], (row['t'], c))
-            self.assertEqual('%.5f' % out['tau'], row['tau'], row['t'])
-            self.assertEqual('%.5f' % out['legs'][0][3], row['r_knee_cmd'], row['t'])
+            self.assertIsRow(st, out, row)
         self.assertEqual(len(rows), 300)
         self.assertFalse(st['fallen'])
         self.assertGreater(st['base_position'][0], 0.3)
