@@ -21,7 +21,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "node/odometry.h"
+#include "controller/odometry.h"
 #include "omni_gait/control_interface.h"
 #include "omni_gait/engine.h"
 #include "omni_gait/feedback.h"
@@ -114,7 +114,7 @@ class GaitController {
   BalanceFeedback feedback_;
   robot::TargetLayout layout_;
   Eigen::Vector3d max_velocity_;
-  node::Odometry odometry_;
+  Odometry odometry_;
   ControllerOutput out_;
 };
 

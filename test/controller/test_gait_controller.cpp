@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "controller/gait_controller.h"
-#include "node/odometry.h"
+#include "controller/odometry.h"
 #include "robot/robot_model.h"
 #include "../engine/alloc_counter.h"
 #include "yaml_config.h"
@@ -101,7 +101,7 @@ TEST(GaitController, EqualsEngineFeedbackTargetsOdometryComposedByHand) {
   // By hand: the same parts, wired as gait_node's tick was written before the controller.
   GaitEngine engine(su.gait, su.options);
   BalanceFeedback feedback(fb_start);
-  node::Odometry odometry;
+  controller::Odometry odometry;
   GaitOutput last{};
   std::vector<double> q(su.layout.slots.size());
   ASSERT_EQ(ctl.output().targets.size(), q.size());
@@ -161,7 +161,7 @@ TEST(GaitController, ConfigChangesAndOdometryResetAsByHand) {
   GaitController ctl(su.gait, su.options, BalanceFeedback(su.feedback), su.layout, su.max_velocity);
   GaitEngine engine(su.gait, su.options);
   BalanceFeedback feedback(su.feedback);
-  node::Odometry odometry;
+  controller::Odometry odometry;
   GaitOutput last{};
   GaitConfig slow = su.gait;
   slow.C25 *= 0.8;

@@ -1,4 +1,4 @@
-// Unit tests of the node's open-loop odometry (src/node/odometry.h), part of test_node_units:
+// Unit tests of the node's open-loop odometry (src/controller/odometry.h), part of test_node_units:
 // straight lines, the circle of a constant twist against its closed form, a full turn, rate
 // independence, the yaw wrap, reset, and bit identity with the tick's former inline code.
 //
@@ -19,9 +19,9 @@
 #include <random>
 #include <vector>
 
-#include "node/odometry.h"
+#include "controller/odometry.h"
 
-using omni_gait::node::Odometry;
+using omni_gait::controller::Odometry;
 
 namespace {
 

@@ -186,7 +186,7 @@ class Controller(TraceRows, unittest.TestCase):
             self.assertFalse(out['correction']['active'])
             vel = [a * b for a, b in zip(ref['V'], self.MV)]   # the odometry's twist: V times max_velocity
             self.assertEqual(list(out['odometry']['velocity']), vel, k)
-            mid = yaw + 0.5 * vel[2] * 0.01                     # the midpoint rule (node/odometry.h)
+            mid = yaw + 0.5 * vel[2] * 0.01                     # the midpoint rule (controller/odometry.h)
             x += (math.cos(mid) * vel[0] - math.sin(mid) * vel[1]) * 0.01
             y += (math.sin(mid) * vel[0] + math.cos(mid) * vel[1]) * 0.01
             yaw = math.atan2(math.sin(yaw + vel[2] * 0.01), math.cos(yaw + vel[2] * 0.01))

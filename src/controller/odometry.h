@@ -1,4 +1,4 @@
-// Open-loop odometry of the gait node (~odom): the smoothed gait velocity in SI, integrated in
+// Open-loop odometry of the controller (gait_node's ~odom): the smoothed gait velocity in SI, integrated in
 // the plane. Like diff_drive_controller's Odometry::updateOpenLoop, but for an omnidirectional
 // base (a lateral velocity too) and without a velocity rolling mean: the engine's V is already
 // smoothed (eqs. (21)-(23)). Its own class so that the integration is tested without ROS.
@@ -22,7 +22,7 @@
 #include "omni_gait/phase.h"
 
 namespace omni_gait {
-namespace node {
+namespace controller {
 
 class Odometry {
  public:
@@ -46,5 +46,5 @@ class Odometry {
   double x_ = 0.0, y_ = 0.0, yaw_ = 0.0;
 };
 
-}  // namespace node
+}  // namespace controller
 }  // namespace omni_gait
